@@ -1,0 +1,214 @@
+//! Biot–Savart sums over flat struct-of-arrays sets of vortex segments: the $O(N^2)$ core of the
+//! unsteady lattice, kept free of any lattice or wake bookkeeping so that it can be tested on its
+//! own against the pure kernels of `wingrock_aero::kernels`.
+//!
+//! A segment from $\vec a$ to $\vec b$ of circulation $\Gamma$ induces at $\vec p$
+//!
+//! $$\vec v = \frac{\Gamma}{4\pi}\,\frac{\vec r_1\times\vec r_2}{|\vec r_1\times\vec r_2|^2 + r_c^2|\vec r_0|^2}\;
+//! \vec r_0\cdot\left(\frac{\vec r_1}{|\vec r_1|}-\frac{\vec r_2}{|\vec r_2|}\right),\qquad
+//! \vec r_0 = \vec b-\vec a,\ \vec r_1 = \vec p-\vec a,\ \vec r_2 = \vec p-\vec b$$
+//!
+//! (Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., 2001, Eq. 10.115). Because
+//! $|\vec r_1\times\vec r_2| = h|\vec r_0|$ with $h$ the distance from the segment's line, the
+//! core term replaces $1/h^2$ by $1/(h^2+r_c^2)$: the swirl of a straight line vortex becomes
+//! $v_\theta = \Gamma h / 2\pi(h^2+r_c^2)$, the $n = 1$ member of the Vatistas family
+//! (G. H. Vatistas, V. Kozel & W. C. Mih, "A simpler model for concentrated vortices",
+//! *Experiments in Fluids* 11, 1991), also known as the Scully core. With $r_c = 0$ the sum returns
+//! exactly zero on a segment's line and at its end points, never NaN.
+//!
+//! Every segment is stored once with its net circulation: where two rings share an edge, the
+//! caller adds their contributions before pushing it (the "count each shared segment once" rule).
+
+use rayon::prelude::*;
+
+const INV_4PI: f64 = 0.25 / std::f64::consts::PI;
+
+/// Below this squared denominator a segment contributes nothing (the point is on its line and the
+/// core is zero, or the segment has zero length).
+const DEN_FLOOR: f64 = 1e-300;
+
+/// A set of straight vortex segments with one core radius, as flat arrays.
+#[derive(Debug, Clone, Default)]
+pub struct SegmentSet {
+    ax: Vec<f64>,
+    ay: Vec<f64>,
+    az: Vec<f64>,
+    dx: Vec<f64>,
+    dy: Vec<f64>,
+    dz: Vec<f64>,
+    /// $r_c^2|\vec r_0|^2$, precomputed.
+    core_term: Vec<f64>,
+    gamma: Vec<f64>,
+    core_radius: f64,
+}
+
+impl SegmentSet {
+    /// An empty set whose segments all carry the core radius `core_radius` (0 for the bare kernel).
+    pub fn new(core_radius: f64) -> Self {
+        Self {
+            core_radius,
+            ..Self::default()
+        }
+    }
+
+    /// Empty the set, keeping its capacity and core radius.
+    pub fn clear(&mut self) {
+        self.ax.clear();
+        self.ay.clear();
+        self.az.clear();
+        self.dx.clear();
+        self.dy.clear();
+        self.dz.clear();
+        self.core_term.clear();
+        self.gamma.clear();
+    }
+
+    /// Add the segment `a` → `b` with circulation `gamma` (right-hand rule about $\vec{ab}$).
+    /// Segments of zero strength or zero length are skipped: they induce nothing.
+    #[inline]
+    pub fn push(&mut self, a: [f64; 3], b: [f64; 3], gamma: f64) {
+        let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if gamma == 0.0 || d2 == 0.0 {
+            return;
+        }
+        self.ax.push(a[0]);
+        self.ay.push(a[1]);
+        self.az.push(a[2]);
+        self.dx.push(d[0]);
+        self.dy.push(d[1]);
+        self.dz.push(d[2]);
+        self.core_term.push(self.core_radius * self.core_radius * d2);
+        self.gamma.push(gamma);
+    }
+
+    /// Number of segments held.
+    pub fn len(&self) -> usize {
+        self.gamma.len()
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.gamma.is_empty()
+    }
+
+    /// Velocity induced at `p` by every segment of the set.
+    #[inline]
+    pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
+        let (mut u, mut v, mut w) = (0.0, 0.0, 0.0);
+        let n = self.gamma.len();
+        let (ax, ay, az) = (&self.ax[..n], &self.ay[..n], &self.az[..n]);
+        let (dx, dy, dz) = (&self.dx[..n], &self.dy[..n], &self.dz[..n]);
+        let (ct, g) = (&self.core_term[..n], &self.gamma[..n]);
+        for i in 0..n {
+            let r1 = [p[0] - ax[i], p[1] - ay[i], p[2] - az[i]];
+            let r2 = [r1[0] - dx[i], r1[1] - dy[i], r1[2] - dz[i]];
+            let c = [
+                r1[1] * r2[2] - r1[2] * r2[1],
+                r1[2] * r2[0] - r1[0] * r2[2],
+                r1[0] * r2[1] - r1[1] * r2[0],
+            ];
+            let n1 = (r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]).sqrt();
+            let n2 = (r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]).sqrt();
+            let den = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + ct[i];
+            // n1 or n2 = 0 only on the line, where c = 0 too: the select keeps the sum finite
+            let ok = den > DEN_FLOOR && n1 > 0.0 && n2 > 0.0;
+            let dot1 = dx[i] * r1[0] + dy[i] * r1[1] + dz[i] * r1[2];
+            let dot2 = dx[i] * r2[0] + dy[i] * r2[1] + dz[i] * r2[2];
+            let k = if ok { g[i] * (dot1 / n1 - dot2 / n2) / den } else { 0.0 };
+            u += k * c[0];
+            v += k * c[1];
+            w += k * c[2];
+        }
+        [INV_4PI * u, INV_4PI * v, INV_4PI * w]
+    }
+}
+
+/// A set of semi-infinite vortex lines: each starts at a point and runs to infinity along a unit
+/// direction (vorticity along $+\hat d$). Used for the far-wake closure.
+#[derive(Debug, Clone, Default)]
+pub struct SemiInfiniteSet {
+    start: Vec<[f64; 3]>,
+    dir: Vec<[f64; 3]>,
+    gamma: Vec<f64>,
+    core_radius: f64,
+}
+
+impl SemiInfiniteSet {
+    /// An empty set with one core radius.
+    pub fn new(core_radius: f64) -> Self {
+        Self {
+            core_radius,
+            ..Self::default()
+        }
+    }
+
+    /// Empty the set.
+    pub fn clear(&mut self) {
+        self.start.clear();
+        self.dir.clear();
+        self.gamma.clear();
+    }
+
+    /// Add a line from `a` along the unit vector `d` with circulation `gamma`.
+    pub fn push(&mut self, a: [f64; 3], d: [f64; 3], gamma: f64) {
+        if gamma != 0.0 {
+            self.start.push(a);
+            self.dir.push(d);
+            self.gamma.push(gamma);
+        }
+    }
+
+    /// Number of lines held.
+    pub fn len(&self) -> usize {
+        self.gamma.len()
+    }
+
+    /// Whether the set is empty.
+    pub fn is_empty(&self) -> bool {
+        self.gamma.is_empty()
+    }
+
+    /// Velocity induced at `p`:
+    /// $\vec v = \frac{\Gamma}{4\pi}\frac{\hat d\times\vec r}{|\hat d\times\vec r|^2+r_c^2}\left(1+\frac{\hat d\cdot\vec r}{|\vec r|}\right)$,
+    /// $\vec r = \vec p-\vec a$ (the segment formula with its far end at infinity).
+    pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
+        let rc2 = self.core_radius * self.core_radius;
+        let mut out = [0.0; 3];
+        for ((a, d), g) in self.start.iter().zip(&self.dir).zip(&self.gamma) {
+            let r = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
+            let e = [d[1] * r[2] - d[2] * r[1], d[2] * r[0] - d[0] * r[2], d[0] * r[1] - d[1] * r[0]];
+            let den = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + rc2;
+            let nr = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+            if den <= DEN_FLOOR || nr == 0.0 {
+                continue;
+            }
+            let k = INV_4PI * g * (1.0 + (d[0] * r[0] + d[1] * r[1] + d[2] * r[2]) / nr) / den;
+            out[0] += k * e[0];
+            out[1] += k * e[1];
+            out[2] += k * e[2];
+        }
+        out
+    }
+}
+
+/// Velocities induced at every target by `segments` and `lines`, in parallel over targets
+/// (rayon; each target is an independent sum, so the result does not depend on the thread count).
+pub fn induced_velocities(targets: &[[f64; 3]], segments: &SegmentSet, lines: &SemiInfiniteSet) -> Vec<[f64; 3]> {
+    // Below this many targets the rayon split costs more than it saves.
+    const PAR_MIN: usize = 64;
+    let eval = |p: &[f64; 3]| {
+        let s = segments.velocity_at(*p);
+        if lines.is_empty() {
+            s
+        } else {
+            let l = lines.velocity_at(*p);
+            [s[0] + l[0], s[1] + l[1], s[2] + l[2]]
+        }
+    };
+    if targets.len() < PAR_MIN {
+        targets.iter().map(eval).collect()
+    } else {
+        targets.par_iter().with_min_len(16).map(eval).collect()
+    }
+}

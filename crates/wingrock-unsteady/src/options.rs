@@ -1,0 +1,103 @@
+//! Numerical settings of the unsteady lattice, each with its default and the reason for it.
+//! `docs/unsteady.md` shows the effect of every one of them on the results.
+
+use crate::error::{UnsteadyError, finite_in, positive};
+use serde::Serialize;
+
+/// What happens to the wake beyond `wake_length`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FarWake {
+    /// The oldest row is dropped and the last kept row continues to infinity as semi-infinite
+    /// vortex lines along the freestream with the last row's strengths. In steady flow this is the
+    /// exact continuation of a straight far wake; in slow unsteady flow it is a quasi-steady one.
+    SemiInfinite,
+    /// The oldest row is dropped and the sheet simply ends (its last row's cross segments remain,
+    /// a "stopping vortex").
+    Truncate,
+}
+
+/// Numerical settings. Lengths are in root chords $c_r$, times in $c_r/V_\infty$, speeds in
+/// $V_\infty$.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct UnsteadyOptions {
+    /// Time step $V\Delta t/c_r$.
+    pub time_step: f64,
+    /// Length of the force-free wake kept behind each edge, in $c_r$ of freestream travel
+    /// (the number of wake rows is `ceil(wake_length / time_step)`).
+    pub wake_length: f64,
+    /// Wake core radius as a fraction of the mean panel size $\sqrt{S/N}$ (Vatistas $n=1$ core on
+    /// every segment evaluated at a wake node, and on every wake segment evaluated anywhere).
+    pub core_fraction: f64,
+    /// The far-wake model.
+    pub far_wake: FarWake,
+    /// Shed a sheet from the leading edge (separation at the sharp edge).
+    pub leading_edge_separation: bool,
+    /// Move wake nodes with the local velocity (force-free wake). `false` convects them with the
+    /// freestream and the wing's own motion only (a prescribed wake, for checks).
+    pub free_wake: bool,
+    /// A wake node faster than this (in $V_\infty$) is a blow-up. Measured vortex-core axial
+    /// speeds over delta wings reach about $3V_\infty$ (Earnshaw, ARC R&M 3424, 1961), so a
+    /// node above $5V_\infty$ has left the physics behind.
+    pub max_node_speed: f64,
+    /// Cap on the wake rings (memory and $O(N^2)$ work), checked before a run starts.
+    pub max_wake_rings: usize,
+    /// Absolute tolerance on the residual of the roll equation in the free-to-roll sub-iteration,
+    /// in rad per $(c_r/V)^2$; a relative $10^{-9}$ of the acceleration is added.
+    pub coupling_tolerance: f64,
+    /// Sub-iteration budget per step.
+    pub max_sub_iterations: usize,
+}
+
+impl Default for UnsteadyOptions {
+    fn default() -> Self {
+        Self {
+            time_step: 0.0625,
+            wake_length: 3.0,
+            core_fraction: 0.5,
+            far_wake: FarWake::SemiInfinite,
+            leading_edge_separation: true,
+            free_wake: true,
+            max_node_speed: 5.0,
+            max_wake_rings: 40_000,
+            coupling_tolerance: 1e-12,
+            max_sub_iterations: 30,
+        }
+    }
+}
+
+impl UnsteadyOptions {
+    /// Validate every setting, naming the case key on failure.
+    pub fn validated(self) -> Result<Self, UnsteadyError> {
+        finite_in("time_step", self.time_step, 1e-4, 1.0, "a time step V dt / c_r in [1e-4, 1]")?;
+        finite_in("wake_length", self.wake_length, 0.0, 200.0, "a wake length in root chords in [0, 200]")?;
+        finite_in("core_fraction", self.core_fraction, 0.0, 10.0, "a core radius fraction of the panel size in [0, 10]")?;
+        positive("max_node_speed", self.max_node_speed, "a positive speed in units of V")?;
+        positive("coupling_tolerance", self.coupling_tolerance, "a positive residual tolerance")?;
+        if self.max_sub_iterations == 0 {
+            return Err(UnsteadyError::InvalidInput {
+                field: "max_sub_iterations",
+                value: 0.0,
+                expected: "at least 1",
+            });
+        }
+        Ok(self)
+    }
+
+    /// Wake rows kept behind each edge.
+    pub fn wake_rows(&self) -> usize {
+        ((self.wake_length / self.time_step).ceil() as usize).max(1)
+    }
+}
+
+/// The default for leading-edge separation: on when every leading-edge segment of the planform is
+/// swept by at least 45°, the "delta-type" wings with sharp swept edges on which a leading-edge
+/// vortex forms at moderate incidence (Polhamus, NASA TN D-3767, 1966, treats sweeps from 45° up).
+pub fn separation_default(geometry: &wingrock_aero::Geometry) -> bool {
+    let le = geometry.wing().right().leading_edge();
+    le.windows(2).all(|w| {
+        let dx = w[1][0] - w[0][0];
+        let dy = w[1][1] - w[0][1];
+        dy > 0.0 && dx.atan2(dy) >= 45f64.to_radians() - 1e-12
+    })
+}

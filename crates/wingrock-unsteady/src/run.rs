@@ -1,0 +1,770 @@
+//! Stage 5: time marching, in the wing-fixed frame.
+//!
+//! One step $n\to n+1$ (Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., 2001, §13.12, with the
+//! free-flight sub-iteration of PteraSoftware's coupled solver as the model for free roll):
+//!
+//! 1. **Wake velocities.** The fluid velocity relative to the wing at every wake node and edge node,
+//!    $\vec V_b(\phi_n) + \vec u_{bound+wake} - \vec\omega_n\times(\vec r-\vec r_{ref})$, with the
+//!    wake core on every segment.
+//! 2. **Convection and shedding** (first-order explicit Euler): every free node moves by
+//!    $\Delta t$ times its velocity; the edge nodes release a new row at their own velocity, and the
+//!    new ring row takes the edge rings' circulation $\Gamma_n$; rows beyond `wake_length` go to
+//!    the far wake.
+//! 3. **Bound solve.** The influence matrix is factored once (the wing is rigid). The wake's normal
+//!    wash at the control points gives one solve per step, $\Gamma_w$; every other term is linear in
+//!    $\vec V_b$ and $p$, so
+//!    $\Gamma(\phi,p) = \Gamma_w + V_{b,x}\Gamma_x + V_{b,y}\Gamma_y + V_{b,z}\Gamma_z + p\,\Gamma_p$
+//!    with four unit solutions computed once.
+//! 4. **Motion.** Prescribed, or free to roll: $\phi$ and $p$ at $n+1$ from the second-order
+//!    backward difference (BDF2, L-stable, so the added mass through $\dot\Gamma$ cannot destabilise
+//!    it), with $\dot\Gamma$ from the same BDF2, and the roll equation solved to its tolerance by
+//!    secant sub-iterations on $p_{n+1}$ against the frozen wake of step 2: the strong coupling.
+//! 5. **Loads** at $n+1$ ([`crate::loads`]).
+
+use crate::biot_savart::{SegmentSet, SemiInfiniteSet, induced_velocities};
+use crate::cycle::{CycleMeasurement, CycleTracker, Verdict};
+use crate::error::UnsteadyError;
+use crate::loads::{Coefficients, coefficients};
+use crate::motion::{Motion, body_freestream};
+use crate::options::{FarWake, UnsteadyOptions};
+use crate::ring_lattice::{BoundSegment, RingLattice, cross, dot, norm, segment_gamma, sub};
+use crate::wake::{Sheet, SheetKind};
+use faer::Mat;
+use faer::linalg::solvers::{PartialPivLu, Solve};
+use serde::Serialize;
+use wingrock_aero::kernels::segment_velocity;
+use wingrock_aero::{Geometry, LatticeSpec};
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RunStatus {
+    /// A prescribed motion ran for its duration.
+    Completed,
+    /// Free roll settled on a limit cycle.
+    LimitCycle,
+    /// Free roll decayed below the amplitude floor.
+    Decays,
+    /// Free roll passed 90°.
+    Diverges,
+    /// Free roll neither settled, decayed nor diverged within its time budget.
+    Unsettled,
+}
+
+/// Time histories, one entry per step (including $t = 0$ for the prescribed state).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct History {
+    /// $tV/c_r$.
+    pub time: Vec<f64>,
+    /// Roll angle, rad.
+    pub phi: Vec<f64>,
+    /// Roll rate $p' = pc_r/V$.
+    pub p: Vec<f64>,
+    /// Coefficients per step.
+    pub coefficients: Vec<Coefficients>,
+}
+
+/// Positions and strengths of the wake at the end of a run (for plots and files).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WakeSnapshot {
+    /// One entry per sheet.
+    pub sheets: Vec<SheetSnapshot>,
+    /// Bound nodes (root-chord units), row-major `(n_rows + 1) x (n_cols + 1)`.
+    pub bound_nodes: Vec<[f64; 3]>,
+    /// Bound rows and columns of rings.
+    pub bound_shape: (usize, usize),
+    /// Bound ring circulations.
+    pub bound_gamma: Vec<f64>,
+}
+
+/// One sheet's nodes (newest row first) and ring strengths.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SheetSnapshot {
+    /// Which edge.
+    pub kind: SheetKind,
+    /// Edge node positions.
+    pub edge: Vec<[f64; 3]>,
+    /// Free node rows, newest first.
+    pub rows: Vec<Vec<[f64; 3]>>,
+    /// Ring strengths in the lattice's sign convention, newest first.
+    pub gamma: Vec<Vec<f64>>,
+}
+
+/// Work counters of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize)]
+pub struct RunStats {
+    /// Steps taken.
+    pub steps: usize,
+    /// Largest number of wake rings held.
+    pub wake_rings: usize,
+    /// Largest number of sub-iterations in one step.
+    pub max_sub_iterations: usize,
+    /// Mean sub-iterations per free-roll step.
+    pub mean_sub_iterations: f64,
+}
+
+/// The result of a run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunOutcome {
+    /// The motion's name.
+    pub motion: &'static str,
+    /// How it ended.
+    pub status: RunStatus,
+    /// Time histories.
+    pub history: History,
+    /// The last measured cycle (free roll).
+    pub cycle: Option<CycleMeasurement>,
+    /// The wake at the end.
+    pub wake: WakeSnapshot,
+    /// Work counters.
+    pub stats: RunStats,
+}
+
+/// Progress of a run, reported once per step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Step index.
+    pub step: usize,
+    /// $tV/c_r$.
+    pub time: f64,
+    /// The time at which the run ends (the budget for free roll).
+    pub end_time: f64,
+    /// Roll angle, rad.
+    pub phi: f64,
+}
+
+/// The factored ring lattice of one wing at one angle of attack, ready to march.
+#[derive(Debug)]
+pub struct UnsteadyLattice {
+    lattice: RingLattice,
+    segments: Vec<BoundSegment>,
+    mid: Vec<[f64; 3]>,
+    vec: Vec<[f64; 3]>,
+    lu: PartialPivLu<f64>,
+    /// $\Gamma_x, \Gamma_y, \Gamma_z, \Gamma_p$.
+    unit: [Vec<f64>; 4],
+    /// Bound-induced normal velocity at segment midpoints per unit ring circulation,
+    /// row-major `n_seg x n_ring` (the planar lattice induces only $w$ in its own plane).
+    bound_w: Vec<f64>,
+    /// `bound_w` times each unit solution.
+    unit_w: [Vec<f64>; 4],
+    options: UnsteadyOptions,
+    core: f64,
+    alpha: f64,
+}
+
+struct State {
+    step: usize,
+    t: f64,
+    phi: f64,
+    p: f64,
+    phi_prev: f64,
+    p_prev: f64,
+    /// Steps of roll history available for BDF2 (0 or 1 = use BDF1).
+    roll_history: usize,
+    gamma: Vec<f64>,
+    gamma_prev: Vec<f64>,
+    sheets: Vec<Sheet>,
+}
+
+/// Everything about step $n+1$ that the sub-iterations hold fixed.
+struct Frozen {
+    gamma_w: Vec<f64>,
+    w_w: Vec<f64>,
+    u_mid: Vec<[f64; 3]>,
+    edge_add: Vec<f64>,
+}
+
+impl UnsteadyLattice {
+    /// Build and factor the lattice of `geometry` at angle of attack `alpha` (rad).
+    pub fn new(geometry: &Geometry, spec: &LatticeSpec, alpha: f64, options: UnsteadyOptions) -> Result<Self, UnsteadyError> {
+        let options = options.validated()?;
+        crate::error::finite_in("alpha_deg", alpha.to_degrees(), -89.0, 89.0, "an angle of attack in degrees within (-90, 90)")?;
+        let lattice = RingLattice::new(geometry, spec)?;
+        let n = lattice.len();
+        let (_, n_cols) = lattice.shape();
+        let segments = lattice.segments();
+        let nodes = &lattice.nodes;
+        let mid: Vec<[f64; 3]> = segments
+            .iter()
+            .map(|s| {
+                let (a, b) = (nodes[s.a], nodes[s.b]);
+                [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])]
+            })
+            .collect();
+        let vec: Vec<[f64; 3]> = segments.iter().map(|s| sub(nodes[s.b], nodes[s.a])).collect();
+        // influence of each ring (unit circulation) on the control points and segment midpoints,
+        // with only the round-off guard core: the attached steady limit is then the steady solve
+        let mut aic = Mat::<f64>::zeros(n, n);
+        let mut bound_w = vec![0.0; segments.len() * n];
+        for r in 0..n {
+            let q = lattice.ring_nodes(r);
+            let guard = lattice.guard[r % n_cols];
+            for c in 0..n {
+                let v = ring_velocity(nodes, q, lattice.control[c], guard);
+                aic[(c, r)] = dot(v, lattice.normal[c]);
+            }
+            for (s, &m) in mid.iter().enumerate() {
+                bound_w[s * n + r] = ring_velocity(nodes, q, m, guard)[2];
+            }
+        }
+        let lu = aic.partial_piv_lu();
+        let (yr, zr) = (lattice.moment_ref[1], lattice.moment_ref[2]);
+        let rhs = |f: &dyn Fn(usize) -> f64| {
+            let b = Mat::<f64>::from_fn(n, 1, |i, _| f(i));
+            let x = lu.solve(&b);
+            (0..n).map(|i| x[(i, 0)]).collect::<Vec<f64>>()
+        };
+        let nrm = &lattice.normal;
+        let cp = &lattice.control;
+        let unit = [
+            rhs(&|i| -nrm[i][0]),
+            rhs(&|i| -nrm[i][1]),
+            rhs(&|i| -nrm[i][2]),
+            // p = 1: the relative velocity gains (0, -(z - z_ref), y - y_ref)
+            rhs(&|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2])),
+        ];
+        let matvec = |g: &[f64]| -> Vec<f64> {
+            (0..segments.len())
+                .map(|s| bound_w[s * n..(s + 1) * n].iter().zip(g).map(|(a, b)| a * b).sum())
+                .collect()
+        };
+        let unit_w = [matvec(&unit[0]), matvec(&unit[1]), matvec(&unit[2]), matvec(&unit[3])];
+        let core = options.core_fraction * lattice.panel_size;
+        Ok(Self {
+            lattice,
+            segments,
+            mid,
+            vec,
+            lu,
+            unit,
+            bound_w,
+            unit_w,
+            options,
+            core,
+            alpha,
+        })
+    }
+
+    /// The ring lattice.
+    pub fn lattice(&self) -> &RingLattice {
+        &self.lattice
+    }
+
+    /// The settings in force.
+    pub fn options(&self) -> &UnsteadyOptions {
+        &self.options
+    }
+
+    /// The wake core radius in root chords.
+    pub fn core_radius(&self) -> f64 {
+        self.core
+    }
+
+    /// Edge panels that shed (trailing edge, plus leading edge with separation).
+    pub fn edge_panels(&self) -> usize {
+        let (_, nc) = self.lattice.shape();
+        if self.options.leading_edge_separation { 2 * nc } else { nc }
+    }
+
+    /// Wake rings the settings will hold once the wake is fully developed.
+    pub fn wake_rings_estimate(&self) -> usize {
+        self.options.wake_rows() * self.edge_panels()
+    }
+
+    fn new_sheets(&self) -> Vec<Sheet> {
+        let l = &self.lattice;
+        let (nr, nc) = l.shape();
+        let mut sheets = vec![Sheet::new(
+            SheetKind::TrailingEdge,
+            (0..=nc).map(|j| l.node(nr, j)).collect(),
+            (0..nc).map(|j| l.ring(nr - 1, j)).collect(),
+        )];
+        if self.options.leading_edge_separation {
+            sheets.push(Sheet::new(
+                SheetKind::LeadingEdge,
+                (0..=nc).map(|j| l.node(0, j)).collect(),
+                (0..nc).map(|j| l.ring(0, j)).collect(),
+            ));
+        }
+        sheets
+    }
+
+    /// The bound circulation for a roll state against a frozen wake solution.
+    fn gamma_of(&self, gamma_w: &[f64], vb: [f64; 3], p: f64, out: &mut [f64]) {
+        let c = [vb[0], vb[1], vb[2], p];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = gamma_w[i] + c[0] * self.unit[0][i] + c[1] * self.unit[1][i] + c[2] * self.unit[2][i] + c[3] * self.unit[3][i];
+        }
+    }
+
+    /// Force and moment (geometry axes, about the moment reference, $\rho = V = 1$).
+    #[allow(clippy::too_many_arguments)]
+    fn force_moment(
+        &self,
+        vb: [f64; 3],
+        p: f64,
+        gamma: &[f64],
+        gamma_dot: &[f64],
+        frozen: &Frozen,
+    ) -> ([f64; 3], [f64; 3]) {
+        let l = &self.lattice;
+        let r0 = l.moment_ref;
+        let c = [vb[0], vb[1], vb[2], p];
+        let mut f = [0.0; 3];
+        let mut m = [0.0; 3];
+        for (s, seg) in self.segments.iter().enumerate() {
+            let g = segment_gamma(seg, gamma) + frozen.edge_add[s];
+            if g == 0.0 {
+                continue;
+            }
+            let mp = self.mid[s];
+            let w_b = frozen.w_w[s]
+                + c[0] * self.unit_w[0][s]
+                + c[1] * self.unit_w[1][s]
+                + c[2] * self.unit_w[2][s]
+                + c[3] * self.unit_w[3][s];
+            let u = frozen.u_mid[s];
+            let v = [
+                vb[0] + u[0],
+                vb[1] + u[1] - p * (mp[2] - r0[2]),
+                vb[2] + u[2] + w_b + p * (mp[1] - r0[1]),
+            ];
+            let fs = cross(v, self.vec[s]);
+            let fs = [g * fs[0], g * fs[1], g * fs[2]];
+            let arm = sub(mp, r0);
+            let ms = cross(arm, fs);
+            for k in 0..3 {
+                f[k] += fs[k];
+                m[k] += ms[k];
+            }
+        }
+        for r in 0..l.len() {
+            let k = gamma_dot[r] * l.area[r];
+            let fr = [k * l.normal[r][0], k * l.normal[r][1], k * l.normal[r][2]];
+            let mr = cross(sub(l.centroid[r], r0), fr);
+            for q in 0..3 {
+                f[q] += fr[q];
+                m[q] += mr[q];
+            }
+        }
+        (f, m)
+    }
+
+    fn coefficients(&self, f: [f64; 3], m: [f64; 3], phi: f64) -> Coefficients {
+        let (s, b, c) = self.lattice.reference();
+        coefficients(f, m, self.alpha, phi, s, b, c)
+    }
+
+    /// Step 1–3: move the wake from $t_n$ to $t_{n+1}$ and freeze what step $n+1$ needs.
+    fn advance_wake(&self, st: &mut State, beta: f64, scratch: &mut Scratch) -> Result<Frozen, UnsteadyError> {
+        let l = &self.lattice;
+        let dt = self.options.time_step;
+        let nodes = &l.nodes;
+        let r0 = l.moment_ref;
+        let vb = body_freestream(self.alpha, st.phi, beta);
+        let vmag = norm(vb);
+        let far_dir = [vb[0] / vmag, vb[1] / vmag, vb[2] / vmag];
+        let closed = self.options.far_wake == FarWake::SemiInfinite;
+        // 1. velocities at the edge and free wake nodes, from everything, with the wake core
+        let set = &mut scratch.all;
+        let lines = &mut scratch.lines;
+        set.clear();
+        lines.clear();
+        for s in &self.segments {
+            set.push(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma));
+        }
+        for sh in &st.sheets {
+            sh.push_segments(nodes, set, closed.then_some((&mut *lines, far_dir)));
+        }
+        let targets = &mut scratch.targets;
+        targets.clear();
+        for sh in &st.sheets {
+            targets.extend(sh.edge_nodes.iter().map(|&k| nodes[k]));
+            sh.free_nodes(targets);
+        }
+        let induced = if self.options.free_wake {
+            induced_velocities(targets, set, lines)
+        } else {
+            vec![[0.0; 3]; targets.len()]
+        };
+        let mut k = 0;
+        let step = st.step + 1;
+        for sh in st.sheets.iter_mut() {
+            let m1 = sh.edge_nodes.len();
+            let count = m1 * (1 + sh.rows.len());
+            let rel = |q: usize| {
+                let r = targets[q];
+                let u = induced[q];
+                [
+                    vb[0] + u[0],
+                    vb[1] + u[1] - st.p * (r[2] - r0[2]),
+                    vb[2] + u[2] + st.p * (r[1] - r0[1]),
+                ]
+            };
+            for q in k..k + count {
+                let v = rel(q);
+                let speed = norm(v);
+                if !speed.is_finite() || speed > self.options.max_node_speed {
+                    return Err(UnsteadyError::WakeBlowUp {
+                        step,
+                        time: st.t + dt,
+                        sheet: sh.kind.name(),
+                        node: q - k,
+                        speed,
+                        limit: self.options.max_node_speed,
+                    });
+                }
+            }
+            // 2. convect the free rows, shed a new one from the edge
+            for (row_i, row) in sh.rows.iter_mut().enumerate() {
+                for (j, node) in row.iter_mut().enumerate() {
+                    let v = rel(k + m1 * (row_i + 1) + j);
+                    for d in 0..3 {
+                        node[d] += dt * v[d];
+                    }
+                }
+            }
+            let new_row: Vec<[f64; 3]> = (0..m1)
+                .map(|j| {
+                    let e = targets[k + j];
+                    let v = rel(k + j);
+                    [e[0] + dt * v[0], e[1] + dt * v[1], e[2] + dt * v[2]]
+                })
+                .collect();
+            sh.rows.push_front(new_row);
+            sh.gamma.push_front(sh.edge_rings.iter().map(|&r| st.gamma[r]).collect());
+            let max_rows = self.options.wake_rows();
+            while sh.rows.len() > max_rows {
+                sh.rows.pop_back();
+                sh.gamma.pop_back();
+            }
+            k += count;
+        }
+        // 3. the wake alone at t_{n+1}: normal wash at control points, velocity at midpoints
+        let set = &mut scratch.wake;
+        set.clear();
+        lines.clear();
+        for sh in &st.sheets {
+            sh.push_segments(nodes, set, closed.then_some((&mut *lines, far_dir)));
+        }
+        let u_cp = induced_velocities(&l.control, set, lines);
+        let u_mid = induced_velocities(&self.mid, set, lines);
+        let n = l.len();
+        let b = Mat::<f64>::from_fn(n, 1, |i, _| -dot(u_cp[i], l.normal[i]));
+        let x = self.lu.solve(&b);
+        let gamma_w: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
+        let w_w: Vec<f64> = (0..self.segments.len())
+            .map(|s| self.bound_w[s * n..(s + 1) * n].iter().zip(&gamma_w).map(|(a, b)| a * b).sum())
+            .collect();
+        let (nr, nc) = l.shape();
+        let mut edge_add = vec![0.0; self.segments.len()];
+        for sh in &st.sheets {
+            // cross segments come first in `segments`: row i, column j at i * nc + j
+            let row = match sh.kind {
+                SheetKind::TrailingEdge => nr,
+                SheetKind::LeadingEdge => 0,
+            };
+            for j in 0..nc {
+                edge_add[row * nc + j] += sh.edge_strength(j);
+            }
+        }
+        Ok(Frozen {
+            gamma_w,
+            w_w,
+            u_mid,
+            edge_add,
+        })
+    }
+
+    /// Run `motion` for `duration` ($c_r/V$; for free roll the budget is the motion's own
+    /// `hold + max_time`). `observer` is called after every step.
+    pub fn run(
+        &self,
+        motion: &Motion,
+        duration: f64,
+        observer: Option<&dyn Fn(Progress)>,
+    ) -> Result<RunOutcome, UnsteadyError> {
+        motion.validate()?;
+        let rings = self.wake_rings_estimate();
+        if rings > self.options.max_wake_rings {
+            return Err(UnsteadyError::WakeTooLarge {
+                rings,
+                edge_panels: self.edge_panels(),
+                cap: self.options.max_wake_rings,
+            });
+        }
+        let free = match motion {
+            Motion::FreeRoll(f) => Some(*f),
+            _ => None,
+        };
+        let end_time = match free {
+            Some(f) => f.hold + f.max_time,
+            None => crate::error::positive("duration", duration, "a positive duration in c_r/V")?,
+        };
+        let dt = self.options.time_step;
+        let n_steps = (end_time / dt).ceil() as usize;
+        let beta = motion.beta();
+        let (_, ref_span, _) = self.lattice.reference();
+        let n = self.lattice.len();
+        let (phi0, p0) = motion.prescribed(0.0, ref_span);
+        let mut st = State {
+            step: 0,
+            t: 0.0,
+            phi: phi0,
+            p: if free.is_some() { 0.0 } else { p0 },
+            phi_prev: phi0,
+            p_prev: 0.0,
+            roll_history: 0,
+            gamma: vec![0.0; n],
+            gamma_prev: vec![0.0; n],
+            sheets: self.new_sheets(),
+        };
+        let mut history = History::default();
+        history.time.push(0.0);
+        history.phi.push(st.phi);
+        history.p.push(st.p);
+        history.coefficients.push(Coefficients::default());
+        let mut scratch = Scratch::new(self.core);
+        let mut tracker = free.map(|f| CycleTracker::new(f.settle_tolerance, f.settle_cycles, f.decay_floor));
+        let mut stats = RunStats::default();
+        let mut sub_total = 0usize;
+        let mut free_steps = 0usize;
+        let mut status = if free.is_some() { RunStatus::Unsettled } else { RunStatus::Completed };
+        let mut gamma1 = vec![0.0; n];
+        let mut gamma_dot = vec![0.0; n];
+        for _ in 0..n_steps {
+            let frozen = self.advance_wake(&mut st, beta, &mut scratch)?;
+            let t1 = st.t + dt;
+            let step = st.step + 1;
+            // BDF weights for the circulation: first step BDF1 (the flow starts from rest)
+            let bdf2_gamma = st.step >= 1;
+            let gdot = |g1: &[f64], out: &mut [f64], gn: &[f64], gp: &[f64]| {
+                for i in 0..g1.len() {
+                    out[i] = if bdf2_gamma {
+                        (3.0 * g1[i] - 4.0 * gn[i] + gp[i]) / (2.0 * dt)
+                    } else {
+                        (g1[i] - gn[i]) / dt
+                    };
+                }
+            };
+            let (phi1, p1) = match free {
+                Some(f) if t1 > f.hold + 0.5 * dt => {
+                    if st.roll_history == 0 {
+                        // release: the held state is the history; an initial rate enters here
+                        st.p = f.p0;
+                        st.p_prev = f.p0;
+                        st.phi_prev = st.phi;
+                        st.roll_history = 1;
+                    }
+                    let bdf2 = st.roll_history >= 2;
+                    let phi_of = |p: f64| {
+                        if bdf2 {
+                            (4.0 * st.phi - st.phi_prev + 2.0 * dt * p) / 3.0
+                        } else {
+                            st.phi + dt * p
+                        }
+                    };
+                    let residual = |p: f64, g1: &mut [f64], gd: &mut [f64]| {
+                        let phi = phi_of(p);
+                        let vb = body_freestream(self.alpha, phi, beta);
+                        self.gamma_of(&frozen.gamma_w, vb, p, g1);
+                        gdot(g1, gd, &st.gamma, &st.gamma_prev);
+                        let (fv, mv) = self.force_moment(vb, p, g1, gd, &frozen);
+                        let cl = self.coefficients(fv, mv, phi).Cl;
+                        let acc = f.c1 * cl - f.c2 * p;
+                        let lhs = if bdf2 {
+                            (3.0 * p - 4.0 * st.p + st.p_prev) / (2.0 * dt)
+                        } else {
+                            (p - st.p) / dt
+                        };
+                        (lhs - acc, acc)
+                    };
+                    // secant from the extrapolated rate; the residual is affine in p but for the
+                    // trigonometry of phi, so two or three iterations reach round-off
+                    let mut pa = if bdf2 { 2.0 * st.p - st.p_prev } else { st.p };
+                    let (mut ra, acc_a) = residual(pa, &mut gamma1, &mut gamma_dot);
+                    let mut pb = pa + 1e-6 * (1.0 + pa.abs());
+                    let mut iterations = 1;
+                    let mut converged = ra.abs() <= self.options.coupling_tolerance + 1e-9 * acc_a.abs();
+                    let mut p_best = pa;
+                    let mut r_last = ra;
+                    while !converged && iterations < self.options.max_sub_iterations {
+                        let (rb, acc_b) = residual(pb, &mut gamma1, &mut gamma_dot);
+                        iterations += 1;
+                        r_last = rb;
+                        p_best = pb;
+                        if !rb.is_finite() {
+                            return Err(UnsteadyError::NonFinite {
+                                quantity: "roll-equation residual",
+                                step,
+                                time: t1,
+                            });
+                        }
+                        if rb.abs() <= self.options.coupling_tolerance + 1e-9 * acc_b.abs() {
+                            converged = true;
+                            break;
+                        }
+                        let slope = (rb - ra) / (pb - pa);
+                        if slope == 0.0 || !slope.is_finite() {
+                            break;
+                        }
+                        let pc = pb - rb / slope;
+                        pa = pb;
+                        ra = rb;
+                        pb = pc;
+                    }
+                    if !converged {
+                        return Err(UnsteadyError::CouplingNotConverged {
+                            step,
+                            time: t1,
+                            iterations,
+                            residual: r_last.abs(),
+                            tolerance: self.options.coupling_tolerance,
+                        });
+                    }
+                    stats.max_sub_iterations = stats.max_sub_iterations.max(iterations);
+                    sub_total += iterations;
+                    free_steps += 1;
+                    (phi_of(p_best), p_best)
+                }
+                Some(_) => (st.phi, 0.0),
+                None => motion.prescribed(t1, ref_span),
+            };
+            let vb1 = body_freestream(self.alpha, phi1, beta);
+            self.gamma_of(&frozen.gamma_w, vb1, p1, &mut gamma1);
+            gdot(&gamma1, &mut gamma_dot, &st.gamma, &st.gamma_prev);
+            let (fv, mv) = self.force_moment(vb1, p1, &gamma1, &gamma_dot, &frozen);
+            let coeffs = self.coefficients(fv, mv, phi1);
+            if !(coeffs.Cl.is_finite() && coeffs.CN.is_finite() && gamma1.iter().all(|g| g.is_finite())) {
+                return Err(UnsteadyError::NonFinite {
+                    quantity: "bound circulation or loads",
+                    step,
+                    time: t1,
+                });
+            }
+            // commit step n+1
+            std::mem::swap(&mut st.gamma_prev, &mut st.gamma);
+            st.gamma.copy_from_slice(&gamma1);
+            if st.roll_history >= 1 {
+                st.phi_prev = st.phi;
+                st.p_prev = st.p;
+                st.roll_history += 1;
+            }
+            st.phi = phi1;
+            st.p = p1;
+            st.t = t1;
+            st.step = step;
+            history.time.push(t1);
+            history.phi.push(phi1);
+            history.p.push(p1);
+            history.coefficients.push(coeffs);
+            stats.steps = step;
+            stats.wake_rings = stats.wake_rings.max(st.sheets.iter().map(|s| s.n_rings()).sum());
+            if let Some(obs) = observer {
+                obs(Progress {
+                    step,
+                    time: t1,
+                    end_time,
+                    phi: phi1,
+                });
+            }
+            if let (Some(tr), Some(f)) = (tracker.as_mut(), free) {
+                if t1 > f.hold {
+                    match tr.push(t1, phi1, p1) {
+                        Verdict::Running => {}
+                        Verdict::Settled => {
+                            status = RunStatus::LimitCycle;
+                            break;
+                        }
+                        Verdict::Decayed => {
+                            status = RunStatus::Decays;
+                            break;
+                        }
+                        Verdict::Diverged => {
+                            status = RunStatus::Diverges;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        if free_steps > 0 {
+            stats.mean_sub_iterations = sub_total as f64 / free_steps as f64;
+        }
+        let cycle = tracker.as_ref().and_then(|t| t.measurement());
+        if status == RunStatus::LimitCycle && cycle.is_some_and(|c| c.amplitude < free.map_or(0.0, |f| f.decay_floor)) {
+            status = RunStatus::Decays;
+        }
+        Ok(RunOutcome {
+            motion: motion.name(),
+            status,
+            history,
+            cycle,
+            wake: self.snapshot(&st),
+            stats,
+        })
+    }
+
+    fn snapshot(&self, st: &State) -> WakeSnapshot {
+        let nodes = &self.lattice.nodes;
+        WakeSnapshot {
+            sheets: st
+                .sheets
+                .iter()
+                .map(|s| SheetSnapshot {
+                    kind: s.kind,
+                    edge: s.edge_nodes.iter().map(|&k| nodes[k]).collect(),
+                    rows: s.rows.iter().cloned().collect(),
+                    gamma: s.gamma.iter().map(|g| g.iter().map(|x| s.sign * x).collect()).collect(),
+                })
+                .collect(),
+            bound_nodes: nodes.clone(),
+            bound_shape: self.lattice.shape(),
+            bound_gamma: st.gamma.clone(),
+        }
+    }
+}
+
+struct Scratch {
+    all: SegmentSet,
+    wake: SegmentSet,
+    lines: SemiInfiniteSet,
+    targets: Vec<[f64; 3]>,
+}
+
+impl Scratch {
+    fn new(core: f64) -> Self {
+        Self {
+            all: SegmentSet::new(core),
+            wake: SegmentSet::new(core),
+            lines: SemiInfiniteSet::new(core),
+            targets: Vec::new(),
+        }
+    }
+}
+
+/// Velocity at `p` induced by a unit ring with nodes `q` (circulation order) and a guard core.
+fn ring_velocity(nodes: &[[f64; 3]], q: [usize; 4], p: [f64; 3], core: f64) -> [f64; 3] {
+    let mut v = [0.0; 3];
+    for k in 0..4 {
+        let (a, b) = (nodes[q[k]], nodes[q[(k + 1) % 4]]);
+        let s = segment_velocity(p, a, b, core);
+        v[0] += s[0];
+        v[1] += s[1];
+        v[2] += s[2];
+    }
+    v
+}
+
+/// Build the lattice and run `motion` in one call.
+pub fn run(
+    geometry: &Geometry,
+    spec: &LatticeSpec,
+    alpha: f64,
+    options: UnsteadyOptions,
+    motion: &Motion,
+    duration: f64,
+) -> Result<RunOutcome, UnsteadyError> {
+    UnsteadyLattice::new(geometry, spec, alpha, options)?.run(motion, duration, None)
+}
