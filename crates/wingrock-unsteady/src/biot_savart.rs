@@ -8,13 +8,20 @@
 //! \vec r_0\cdot\left(\frac{\vec r_1}{|\vec r_1|}-\frac{\vec r_2}{|\vec r_2|}\right),\qquad
 //! \vec r_0 = \vec b-\vec a,\ \vec r_1 = \vec p-\vec a,\ \vec r_2 = \vec p-\vec b$$
 //!
-//! (Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., 2001, Eq. 10.115). Because
-//! $|\vec r_1\times\vec r_2| = h|\vec r_0|$ with $h$ the distance from the segment's line, the
-//! core term replaces $1/h^2$ by $1/(h^2+r_c^2)$: the swirl of a straight line vortex becomes
-//! $v_\theta = \Gamma h / 2\pi(h^2+r_c^2)$, the $n = 1$ member of the Vatistas family
-//! (G. H. Vatistas, V. Kozel & W. C. Mih, "A simpler model for concentrated vortices",
-//! *Experiments in Fluids* 11, 1991), also known as the Scully core. With $r_c = 0$ the sum returns
-//! exactly zero on a segment's line and at its end points, never NaN.
+//! (Katz & Plotkin, *Low-Speed Aerodynamics*, 2nd ed., 2001, Eq. 10.115) with the bare
+//! denominator $|\vec r_1\times\vec r_2|^2 = h^2|\vec r_0|^2$ ($h$ the distance from the segment's
+//! line) regularised as
+//!
+//! $$|\vec r_1\times\vec r_2|^2 \;\to\; \sqrt{|\vec r_1\times\vec r_2|^4 + r_c^4|\vec r_0|^4},$$
+//!
+//! so that the swirl of a straight line vortex becomes $v_\theta = \Gamma h/2\pi\sqrt{h^4+r_c^4}$,
+//! the $n = 2$ member of the Vatistas family (G. H. Vatistas, V. Kozel & W. C. Mih, "A simpler
+//! model for concentrated vortices", *Experiments in Fluids* 11, 1991; the core Bagai & Leishman
+//! recommend for rotor wakes). Its relative change of the far field is $(r_c/h)^4/2$, against
+//! $(r_c/h)^2$ for the $n = 1$ (Scully) core, which keeps the wake's influence on the control
+//! points close to the potential value while it bounds the self-induced speeds of a rolling-up
+//! sheet. With $r_c = 0$ the sum returns exactly zero on a segment's line and at its end points,
+//! never NaN.
 //!
 //! Every segment is stored once with its net circulation: where two rings share an edge, the
 //! caller adds their contributions before pushing it (the "count each shared segment once" rule).
@@ -36,7 +43,7 @@ pub struct SegmentSet {
     dx: Vec<f64>,
     dy: Vec<f64>,
     dz: Vec<f64>,
-    /// $r_c^2|\vec r_0|^2$, precomputed.
+    /// $r_c^4|\vec r_0|^4$, precomputed.
     core_term: Vec<f64>,
     gamma: Vec<f64>,
     core_radius: f64,
@@ -78,7 +85,8 @@ impl SegmentSet {
         self.dx.push(d[0]);
         self.dy.push(d[1]);
         self.dz.push(d[2]);
-        self.core_term.push(self.core_radius * self.core_radius * d2);
+        let rc2 = self.core_radius * self.core_radius;
+        self.core_term.push(rc2 * rc2 * d2 * d2);
         self.gamma.push(gamma);
     }
 
@@ -110,7 +118,8 @@ impl SegmentSet {
             ];
             let n1 = (r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]).sqrt();
             let n2 = (r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]).sqrt();
-            let den = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + ct[i];
+            let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+            let den = if ct[i] > 0.0 { (c2 * c2 + ct[i]).sqrt() } else { c2 };
             // n1 or n2 = 0 only on the line, where c = 0 too: the select keeps the sum finite
             let ok = den > DEN_FLOOR && n1 > 0.0 && n2 > 0.0;
             let dot1 = dx[i] * r1[0] + dy[i] * r1[1] + dz[i] * r1[2];
@@ -170,15 +179,16 @@ impl SemiInfiniteSet {
     }
 
     /// Velocity induced at `p`:
-    /// $\vec v = \frac{\Gamma}{4\pi}\frac{\hat d\times\vec r}{|\hat d\times\vec r|^2+r_c^2}\left(1+\frac{\hat d\cdot\vec r}{|\vec r|}\right)$,
+    /// $\vec v = \frac{\Gamma}{4\pi}\frac{\hat d\times\vec r}{\sqrt{|\hat d\times\vec r|^4+r_c^4}}\left(1+\frac{\hat d\cdot\vec r}{|\vec r|}\right)$,
     /// $\vec r = \vec p-\vec a$ (the segment formula with its far end at infinity).
     pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
-        let rc2 = self.core_radius * self.core_radius;
+        let rc4 = self.core_radius.powi(4);
         let mut out = [0.0; 3];
         for ((a, d), g) in self.start.iter().zip(&self.dir).zip(&self.gamma) {
             let r = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
             let e = [d[1] * r[2] - d[2] * r[1], d[2] * r[0] - d[0] * r[2], d[0] * r[1] - d[1] * r[0]];
-            let den = e[0] * e[0] + e[1] * e[1] + e[2] * e[2] + rc2;
+            let e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+            let den = if rc4 > 0.0 { (e2 * e2 + rc4).sqrt() } else { e2 };
             let nr = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
             if den <= DEN_FLOOR || nr == 0.0 {
                 continue;

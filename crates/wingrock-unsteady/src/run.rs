@@ -172,7 +172,7 @@ struct Frozen {
     gamma_w: Vec<f64>,
     w_w: Vec<f64>,
     u_mid: Vec<[f64; 3]>,
-    edge_add: Vec<f64>,
+    shedding: Vec<bool>,
 }
 
 impl UnsteadyLattice {
@@ -314,7 +314,14 @@ impl UnsteadyLattice {
         let mut f = [0.0; 3];
         let mut m = [0.0; 3];
         for (s, seg) in self.segments.iter().enumerate() {
-            let g = segment_gamma(seg, gamma) + frozen.edge_add[s];
+            // an edge segment with an attached sheet carries only the vorticity shed in this step
+            // (the bound ring's circulation minus the newest wake ring's): it is part of the free
+            // sheet and carries no force, as in Katz & Plotkin's panel-pressure form, where a
+            // ring's pressure comes from its own leading segment and sides only
+            if frozen.shedding[s] {
+                continue;
+            }
+            let g = segment_gamma(seg, gamma);
             if g == 0.0 {
                 continue;
             }
@@ -375,7 +382,7 @@ impl UnsteadyLattice {
             set.push(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma));
         }
         for sh in &st.sheets {
-            sh.push_segments(nodes, set, closed.then_some((&mut *lines, far_dir)));
+            sh.push_segments(nodes, set, None, closed.then_some((&mut *lines, far_dir)));
         }
         let targets = &mut scratch.targets;
         targets.clear();
@@ -443,13 +450,19 @@ impl UnsteadyLattice {
         }
         // 3. the wake alone at t_{n+1}: normal wash at control points, velocity at midpoints
         let set = &mut scratch.wake;
+        let attached = &mut scratch.attached;
         set.clear();
+        attached.clear();
         lines.clear();
         for sh in &st.sheets {
-            sh.push_segments(nodes, set, closed.then_some((&mut *lines, far_dir)));
+            sh.push_segments(nodes, set, Some(&mut *attached), closed.then_some((&mut *lines, far_dir)));
         }
-        let u_cp = induced_velocities(&l.control, set, lines);
-        let u_mid = induced_velocities(&self.mid, set, lines);
+        let none = SemiInfiniteSet::new(0.0);
+        let add = |a: Vec<[f64; 3]>, b: Vec<[f64; 3]>| -> Vec<[f64; 3]> {
+            a.iter().zip(&b).map(|(x, y)| [x[0] + y[0], x[1] + y[1], x[2] + y[2]]).collect()
+        };
+        let u_cp = add(induced_velocities(&l.control, set, lines), induced_velocities(&l.control, attached, &none));
+        let u_mid = add(induced_velocities(&self.mid, set, lines), induced_velocities(&self.mid, attached, &none));
         let n = l.len();
         let b = Mat::<f64>::from_fn(n, 1, |i, _| -dot(u_cp[i], l.normal[i]));
         let x = self.lu.solve(&b);
@@ -458,7 +471,7 @@ impl UnsteadyLattice {
             .map(|s| self.bound_w[s * n..(s + 1) * n].iter().zip(&gamma_w).map(|(a, b)| a * b).sum())
             .collect();
         let (nr, nc) = l.shape();
-        let mut edge_add = vec![0.0; self.segments.len()];
+        let mut shedding = vec![false; self.segments.len()];
         for sh in &st.sheets {
             // cross segments come first in `segments`: row i, column j at i * nc + j
             let row = match sh.kind {
@@ -466,14 +479,14 @@ impl UnsteadyLattice {
                 SheetKind::LeadingEdge => 0,
             };
             for j in 0..nc {
-                edge_add[row * nc + j] += sh.edge_strength(j);
+                shedding[row * nc + j] = true;
             }
         }
         Ok(Frozen {
             gamma_w,
             w_w,
             u_mid,
-            edge_add,
+            shedding,
         })
     }
 
@@ -525,7 +538,8 @@ impl UnsteadyLattice {
         history.phi.push(st.phi);
         history.p.push(st.p);
         history.coefficients.push(Coefficients::default());
-        let mut scratch = Scratch::new(self.core);
+        let guard = self.lattice.guard.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut scratch = Scratch::new(self.core, guard);
         let mut tracker = free.map(|f| CycleTracker::new(f.settle_tolerance, f.settle_cycles, f.decay_floor));
         let mut stats = RunStats::default();
         let mut sub_total = 0usize;
@@ -537,11 +551,17 @@ impl UnsteadyLattice {
             let frozen = self.advance_wake(&mut st, beta, &mut scratch)?;
             let t1 = st.t + dt;
             let step = st.step + 1;
-            // BDF weights for the circulation: first step BDF1 (the flow starts from rest)
-            let bdf2_gamma = st.step >= 1;
+            // BDF2 for the circulation from the third step on. The first solution is the flow at
+            // t = 0+: the added-mass impulse of the sudden start is a delta function at t = 0 and
+            // is left out of the history (as in the Wagner problem), so the first step has no
+            // rate term and the second uses BDF1.
+            let bdf2_gamma = st.step >= 2;
+            let first = st.step == 0;
             let gdot = |g1: &[f64], out: &mut [f64], gn: &[f64], gp: &[f64]| {
                 for i in 0..g1.len() {
-                    out[i] = if bdf2_gamma {
+                    out[i] = if first {
+                        0.0
+                    } else if bdf2_gamma {
                         (3.0 * g1[i] - 4.0 * gn[i] + gp[i]) / (2.0 * dt)
                     } else {
                         (g1[i] - gn[i]) / dt
@@ -729,15 +749,17 @@ impl UnsteadyLattice {
 struct Scratch {
     all: SegmentSet,
     wake: SegmentSet,
+    attached: SegmentSet,
     lines: SemiInfiniteSet,
     targets: Vec<[f64; 3]>,
 }
 
 impl Scratch {
-    fn new(core: f64) -> Self {
+    fn new(core: f64, guard: f64) -> Self {
         Self {
             all: SegmentSet::new(core),
             wake: SegmentSet::new(core),
+            attached: SegmentSet::new(guard),
             lines: SemiInfiniteSet::new(core),
             targets: Vec::new(),
         }

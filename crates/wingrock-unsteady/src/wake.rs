@@ -105,11 +105,14 @@ impl Sheet {
     /// last row's downstream cross segments are replaced by semi-infinite lines along `far_dir`
     /// carrying the last row's side-segment strengths (the far-wake closure); otherwise the sheet
     /// simply ends. `bound_nodes` gives the edge positions. The edge cross segments (ring row 0's
-    /// leading side, on the wing) are included: they belong to the velocity field.
+    /// leading side, which lie on the wing's own edge segment) go to `attached` when given, so that
+    /// at the control points they carry the bound lattice's guard core and cancel the bound edge
+    /// segment exactly in steady flow; otherwise they go to `set`.
     pub(crate) fn push_segments(
         &self,
         bound_nodes: &[[f64; 3]],
         set: &mut SegmentSet,
+        mut attached: Option<&mut SegmentSet>,
         far: Option<(&mut SemiInfiniteSet, [f64; 3])>,
     ) {
         let m = self.edge_nodes.len() - 1;
@@ -134,7 +137,11 @@ impl Sheet {
             for j in 0..m {
                 let g_here = if k < nrows { self.gamma[k][j] } else { 0.0 };
                 let g_prev = if k > 0 { self.gamma[k - 1][j] } else { 0.0 };
-                set.push(node(k as isize - 1, j), node(k as isize - 1, j + 1), s * (g_here - g_prev));
+                let (a, b, g) = (node(k as isize - 1, j), node(k as isize - 1, j + 1), s * (g_here - g_prev));
+                match (&mut attached, k) {
+                    (Some(att), 0) => att.push(a, b, g),
+                    _ => set.push(a, b, g),
+                }
             }
         }
         // side segments of ring row k at column j: G[k][j-1] - G[k][j]
@@ -160,11 +167,5 @@ impl Sheet {
         for row in &self.rows {
             out.extend_from_slice(row);
         }
-    }
-
-    /// Strength (sheet-signed) of the edge cross segment of panel `j`, which adds to the bound
-    /// segment it lies on.
-    pub(crate) fn edge_strength(&self, j: usize) -> f64 {
-        self.gamma.front().map_or(0.0, |g| self.sign * g[j])
     }
 }

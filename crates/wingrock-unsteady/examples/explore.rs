@@ -1,0 +1,55 @@
+use std::time::Instant;
+use wingrock_aero::{AeroModel, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing};
+use wingrock_unsteady::*;
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let which = args.get(1).map(|s| s.as_str()).unwrap_or("steady");
+    let delta = Geometry::new(Wing::delta(80f64.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+    let rect = Geometry::new(Wing::trapezoid_from_aspect_ratio(4.0, 1.0, 1.0, 0.0)?, None, MomentReference::new(0.25, 0.0, 0.0)?, ReferenceOverrides::default())?;
+    match which {
+        "steady" => {
+            for (name, g) in [("delta80", &delta), ("rect4", &rect)] {
+                let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
+                let rl = RingLattice::new(g, &spec)?;
+                let a = 5f64.to_radians();
+                let s = steady_solve(&rl, a, 0.0, [1.0, 0.0, 0.0])?;
+                let m = AeroModel::new(g.clone(), &spec, &SolverOptions::default())?;
+                let d = m.derivatives(a, 0.0)?;
+                println!("{name}: ring steady CL {:.6} Cl_alpha*a {:.6}", s.coefficients.CL, d.body.lift_alpha * a);
+                let fw = std::env::var("FREE").map(|v| v != "0").unwrap_or(true);
+                let cf: f64 = std::env::var("CF").ok().and_then(|v| v.parse().ok()).unwrap_or(0.25);
+                let opts = UnsteadyOptions { leading_edge_separation: false, time_step: 0.125, wake_length: 8.0, free_wake: fw, core_fraction: cf, ..Default::default() };
+                let ul = UnsteadyLattice::new(g, &spec, a, opts)?;
+                let t0 = Instant::now();
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 30.0, None)?;
+                let c = out.history.coefficients.last().unwrap();
+                let sv = steady_solve(&rl, a, 0.0, [a.cos(), 0.0, a.sin()])?;
+                println!("  unsteady CL(30) {:.6}  steady(wake along V) {:.6} ratio {:.5}  {:?} steps {}", c.CL, sv.coefficients.CL, c.CL / sv.coefficients.CL, t0.elapsed(), out.stats.steps);
+                for k in [1usize, 2, 4, 8, 16, 40, 80, 160, 240] {
+                    if k < out.history.time.len() { print!(" t={:.2}:{:.4}", out.history.time[k], out.history.coefficients[k].CL / sv.coefficients.CL); }
+                }
+                println!();
+            }
+        }
+        "sep" => {
+            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
+            for adeg in [10.0f64, 20.0, 30.0] {
+                let a = adeg.to_radians();
+                let opts = UnsteadyOptions { time_step: 0.0625, wake_length: 3.0, ..Default::default() };
+                let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
+                let t0 = Instant::now();
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 8.0, None);
+                match out {
+                    Ok(out) => {
+                        let c = out.history.coefficients.last().unwrap();
+                        println!("alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}", c.CL, c.CN, c.Cl, out.stats.wake_rings, t0.elapsed());
+                    }
+                    Err(e) => println!("alpha {adeg}: {e}"),
+                }
+            }
+        }
+        _ => {}
+    }
+    Ok(())
+}
