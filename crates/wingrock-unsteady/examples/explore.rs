@@ -49,6 +49,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 }
             }
         }
+        "dump" => {
+            let n: usize = std::env::var("N").ok().and_then(|v| v.parse().ok()).unwrap_or(8);
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let a = 20f64.to_radians();
+            let dt: f64 = std::env::var("DT").ok().and_then(|v| v.parse().ok()).unwrap_or(0.0625);
+            let cf: f64 = std::env::var("CF").ok().and_then(|v| v.parse().ok()).unwrap_or(0.25);
+            let opts = UnsteadyOptions { time_step: dt, wake_length: 3.0, core_fraction: cf, ..Default::default() };
+            let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
+            let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 6.0, None)?;
+            let c = out.history.coefficients.last().unwrap();
+            eprintln!("CL {:.4} CN {:.4}", c.CL, c.CN);
+            println!("{}", serde_json::to_string(&out.wake).unwrap());
+        }
+        "free" => {
+            let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+            let n = env("N", 8.0) as usize;
+            let sweep = env("SWEEP", 80.0);
+            let g = Geometry::new(Wing::delta(sweep.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let a = env("ALPHA", 30.0).to_radians();
+            let opts = UnsteadyOptions { time_step: env("DT", 0.125), wake_length: env("WL", 2.0), core_fraction: env("CF", 0.5), leading_edge_separation: env("LE", 1.0) > 0.5, ..Default::default() };
+            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
+            let (s_ref, b_ref, _) = ul.lattice().reference();
+            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
+            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let mut fr = FreeRoll::new(env("PHI0", 5.0).to_radians(), inertia);
+            fr.max_time = env("TMAX", 1500.0);
+            let t0 = Instant::now();
+            let out = ul.run(&Motion::FreeRoll(fr), 0.0, None)?;
+            let h = &out.history;
+            let k = h.time.len();
+            for i in (0..k).step_by((k / 60).max(1)) { print!("{:.0}:{:.1} ", h.time[i], h.phi[i].to_degrees()); }
+            println!();
+            println!("C1 {:.4} status {:?} cycle {:?} steps {} {:?} subit max {} mean {:.2}", inertia.c1, out.status, out.cycle.map(|c| (c.amplitude.to_degrees(), c.period, c.cycles, c.amplitude_change)), out.stats.steps, t0.elapsed(), out.stats.max_sub_iterations, out.stats.mean_sub_iterations);
+        }
         _ => {}
     }
     Ok(())

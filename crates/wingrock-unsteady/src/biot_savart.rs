@@ -70,10 +70,17 @@ impl SegmentSet {
         self.gamma.clear();
     }
 
-    /// Add the segment `a` → `b` with circulation `gamma` (right-hand rule about $\vec{ab}$).
-    /// Segments of zero strength or zero length are skipped: they induce nothing.
+    /// Add the segment `a` → `b` with circulation `gamma` (right-hand rule about $\vec{ab}$)
+    /// and the set's core radius. Segments of zero strength or zero length are skipped: they
+    /// induce nothing.
     #[inline]
     pub fn push(&mut self, a: [f64; 3], b: [f64; 3], gamma: f64) {
+        self.push_cored(a, b, gamma, self.core_radius);
+    }
+
+    /// Add a segment with its own core radius.
+    #[inline]
+    pub fn push_cored(&mut self, a: [f64; 3], b: [f64; 3], gamma: f64, core_radius: f64) {
         let d = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
         let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         if gamma == 0.0 || d2 == 0.0 {
@@ -85,7 +92,7 @@ impl SegmentSet {
         self.dx.push(d[0]);
         self.dy.push(d[1]);
         self.dz.push(d[2]);
-        let rc2 = self.core_radius * self.core_radius;
+        let rc2 = core_radius * core_radius;
         self.core_term.push(rc2 * rc2 * d2 * d2);
         self.gamma.push(gamma);
     }
@@ -140,6 +147,7 @@ pub struct SemiInfiniteSet {
     start: Vec<[f64; 3]>,
     dir: Vec<[f64; 3]>,
     gamma: Vec<f64>,
+    core4: Vec<f64>,
     core_radius: f64,
 }
 
@@ -157,14 +165,21 @@ impl SemiInfiniteSet {
         self.start.clear();
         self.dir.clear();
         self.gamma.clear();
+        self.core4.clear();
     }
 
-    /// Add a line from `a` along the unit vector `d` with circulation `gamma`.
+    /// Add a line from `a` along the unit vector `d` with circulation `gamma` and the set's core.
     pub fn push(&mut self, a: [f64; 3], d: [f64; 3], gamma: f64) {
+        self.push_cored(a, d, gamma, self.core_radius);
+    }
+
+    /// Add a line with its own core radius.
+    pub fn push_cored(&mut self, a: [f64; 3], d: [f64; 3], gamma: f64, core_radius: f64) {
         if gamma != 0.0 {
             self.start.push(a);
             self.dir.push(d);
             self.gamma.push(gamma);
+            self.core4.push(core_radius.powi(4));
         }
     }
 
@@ -182,9 +197,8 @@ impl SemiInfiniteSet {
     /// $\vec v = \frac{\Gamma}{4\pi}\frac{\hat d\times\vec r}{\sqrt{|\hat d\times\vec r|^4+r_c^4}}\left(1+\frac{\hat d\cdot\vec r}{|\vec r|}\right)$,
     /// $\vec r = \vec p-\vec a$ (the segment formula with its far end at infinity).
     pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
-        let rc4 = self.core_radius.powi(4);
         let mut out = [0.0; 3];
-        for ((a, d), g) in self.start.iter().zip(&self.dir).zip(&self.gamma) {
+        for (((a, d), g), &rc4) in self.start.iter().zip(&self.dir).zip(&self.gamma).zip(&self.core4) {
             let r = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
             let e = [d[1] * r[2] - d[2] * r[1], d[2] * r[0] - d[0] * r[2], d[0] * r[1] - d[1] * r[0]];
             let e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];

@@ -26,8 +26,11 @@ pub struct UnsteadyOptions {
     /// Length of the force-free wake kept behind each edge, in $c_r$ of freestream travel
     /// (the number of wake rows is `ceil(wake_length / time_step)`).
     pub wake_length: f64,
-    /// Wake core radius as a fraction of the mean panel size $\sqrt{S/N}$ (Vatistas $n=1$ core on
-    /// every segment evaluated at a wake node, and on every wake segment evaluated anywhere).
+    /// Wake core radius as a fraction of the local panel size $\sqrt{A}$ of the edge panel that
+    /// shed the segment (Vatistas $n = 2$ core on every wake segment wherever it acts, and on
+    /// every bound segment where it acts on a wake node). Tying the core to the local panel keeps
+    /// it small beside the small panels near a pointed tip, where a global core would smear the
+    /// wake's influence on the nearest control points.
     pub core_fraction: f64,
     /// The far-wake model.
     pub far_wake: FarWake,

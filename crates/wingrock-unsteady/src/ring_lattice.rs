@@ -57,6 +57,11 @@ pub struct RingLattice {
     pub(crate) root_chord: f64,
     /// Mean panel size $\sqrt{S_{wing}/N}$ in $c_r$.
     pub(crate) panel_size: f64,
+    /// The `wingrock_aero::Lattice` panel of each ring.
+    pub(crate) aero_panel: Vec<usize>,
+    /// Trailing-edge station $x_{te}/c_r$ of each node column (where the last row's chordwise
+    /// segments leave the wing).
+    pub(crate) x_te: Vec<f64>,
 }
 
 /// A unique bound segment: nodes and the (ring, sign) pairs whose circulations add on it.
@@ -103,6 +108,7 @@ impl RingLattice {
         let mut control = vec![[0.0; 3]; n_rows * n_cols];
         let mut normal = vec![[0.0; 3]; n_rows * n_cols];
         let mut guard = vec![0.0; n_cols];
+        let mut aero_panel = vec![0; n_rows * n_cols];
         for (j, &s) in strips.iter().enumerate() {
             let strip = lattice.strips()[s];
             guard[j] = BOUND_GUARD_FRACTION * strip.width * scale;
@@ -111,10 +117,12 @@ impl RingLattice {
                 nodes[i * nn + j] = sc(ba[p]);
                 nodes[i * nn + j + 1] = sc(bb[p]);
                 control[i * n_cols + j] = sc(cps[p]);
+                aero_panel[i * n_cols + j] = p;
                 normal[i * n_cols + j] = nrm[p];
             }
         }
         // trailing-edge closure row: a quarter of the last panel's length behind the trailing edge
+        let mut x_te_col = vec![0.0; nn];
         for j in 0..nn {
             let q = nodes[(n_rows - 1) * nn + j];
             let y = q[1] * c_r;
@@ -123,6 +131,7 @@ impl RingLattice {
             } else {
                 wing.left().x_te(-y)
             } * scale;
+            x_te_col[j] = x_te;
             let last = (x_te - q[0]) / 0.75;
             nodes[n_rows * nn + j] = [x_te + 0.25 * last, q[1], q[2]];
         }
@@ -164,6 +173,8 @@ impl RingLattice {
             ref_chord: r.chord * scale,
             root_chord: c_r,
             panel_size: (wing_area * scale * scale / (n_rows * n_cols) as f64).sqrt(),
+            aero_panel,
+            x_te: x_te_col,
         })
     }
 
@@ -190,6 +201,11 @@ impl RingLattice {
     /// Control points (root-chord units), ring $(i,j)$ at `i * n_cols + j`.
     pub fn control_points(&self) -> &[[f64; 3]] {
         &self.control
+    }
+
+    /// The `wingrock_aero::Lattice` panel index of ring `ring` (ring $(i,j)$ at `i * n_cols + j`).
+    pub fn aero_panel(&self, ring: usize) -> usize {
+        self.aero_panel[ring]
     }
 
     /// Root chord in the geometry's length unit (the lattice's length scale).
@@ -248,6 +264,24 @@ impl RingLattice {
             }
         }
         out
+    }
+
+    /// The part of segment `s` that carries force: the whole segment, except the chordwise
+    /// segments of the last row, which end a quarter panel behind the trailing edge and carry
+    /// force only up to it (as the panel pressure of Katz & Plotkin does). Returns (midpoint,
+    /// vector).
+    pub(crate) fn loaded_part(&self, seg: &BoundSegment) -> ([f64; 3], [f64; 3]) {
+        let (a, b) = (self.nodes[seg.a], self.nodes[seg.b]);
+        let last_side = seg.b >= self.n_rows * (self.n_cols + 1) && seg.a < self.n_rows * (self.n_cols + 1);
+        let end = if last_side {
+            let j = seg.b - self.n_rows * (self.n_cols + 1);
+            let x_te = self.x_te[j];
+            let f = if b[0] > a[0] { ((x_te - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0) } else { 1.0 };
+            [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])]
+        } else {
+            b
+        };
+        ([0.5 * (a[0] + end[0]), 0.5 * (a[1] + end[1]), 0.5 * (a[2] + end[2])], sub(end, a))
     }
 
     /// The four node indices of ring $(i,j)$ in circulation order.

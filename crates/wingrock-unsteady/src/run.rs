@@ -150,6 +150,9 @@ pub struct UnsteadyLattice {
     unit_w: [Vec<f64>; 4],
     options: UnsteadyOptions,
     core: f64,
+    /// Core of each bound segment when it acts on a wake node: the wake core of the smaller
+    /// adjacent ring.
+    bound_core: Vec<f64>,
     alpha: f64,
 }
 
@@ -185,14 +188,7 @@ impl UnsteadyLattice {
         let (_, n_cols) = lattice.shape();
         let segments = lattice.segments();
         let nodes = &lattice.nodes;
-        let mid: Vec<[f64; 3]> = segments
-            .iter()
-            .map(|s| {
-                let (a, b) = (nodes[s.a], nodes[s.b]);
-                [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])]
-            })
-            .collect();
-        let vec: Vec<[f64; 3]> = segments.iter().map(|s| sub(nodes[s.b], nodes[s.a])).collect();
+        let (mid, vec): (Vec<[f64; 3]>, Vec<[f64; 3]>) = segments.iter().map(|s| lattice.loaded_part(s)).unzip();
         // influence of each ring (unit circulation) on the control points and segment midpoints,
         // with only the round-off guard core: the attached steady limit is then the steady solve
         let mut aic = Mat::<f64>::zeros(n, n);
@@ -231,7 +227,18 @@ impl UnsteadyLattice {
         };
         let unit_w = [matvec(&unit[0]), matvec(&unit[1]), matvec(&unit[2]), matvec(&unit[3])];
         let core = options.core_fraction * lattice.panel_size;
+        let bound_core = segments
+            .iter()
+            .map(|s| {
+                s.rings
+                    .iter()
+                    .filter(|(_, sign)| *sign != 0.0)
+                    .map(|&(r, _)| options.core_fraction * lattice.area[r].sqrt())
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .collect();
         Ok(Self {
+            bound_core,
             lattice,
             segments,
             mid,
@@ -275,16 +282,20 @@ impl UnsteadyLattice {
     fn new_sheets(&self) -> Vec<Sheet> {
         let l = &self.lattice;
         let (nr, nc) = l.shape();
+        let cf = self.options.core_fraction;
+        let cores = |i: usize| (0..nc).map(|j| cf * l.area[l.ring(i, j)].sqrt()).collect();
         let mut sheets = vec![Sheet::new(
             SheetKind::TrailingEdge,
             (0..=nc).map(|j| l.node(nr, j)).collect(),
             (0..nc).map(|j| l.ring(nr - 1, j)).collect(),
+            cores(nr - 1),
         )];
         if self.options.leading_edge_separation {
             sheets.push(Sheet::new(
                 SheetKind::LeadingEdge,
                 (0..=nc).map(|j| l.node(0, j)).collect(),
                 (0..nc).map(|j| l.ring(0, j)).collect(),
+                cores(0),
             ));
         }
         sheets
@@ -378,8 +389,8 @@ impl UnsteadyLattice {
         let lines = &mut scratch.lines;
         set.clear();
         lines.clear();
-        for s in &self.segments {
-            set.push(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma));
+        for (s, rc) in self.segments.iter().zip(&self.bound_core) {
+            set.push_cored(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma), *rc);
         }
         for sh in &st.sheets {
             sh.push_segments(nodes, set, None, closed.then_some((&mut *lines, far_dir)));

@@ -91,12 +91,11 @@ pub fn steady_solve(lattice: &RingLattice, alpha: f64, beta: f64, wake_dir: [f64
         if net[s] == 0.0 {
             continue;
         }
-        let (a, b) = (nodes[seg.a], nodes[seg.b]);
-        let mid = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])];
+        let (mid, l) = lattice.loaded_part(seg);
         let u = set.velocity_at(mid);
         let w = lines.velocity_at(mid);
         let v = [vb[0] + u[0] + w[0], vb[1] + u[1] + w[1], vb[2] + u[2] + w[2]];
-        let fs = cross(v, sub(b, a));
+        let fs = cross(v, l);
         let fs = [net[s] * fs[0], net[s] * fs[1], net[s] * fs[2]];
         let ms = cross(sub(mid, r0), fs);
         for k in 0..3 {

@@ -53,11 +53,25 @@ pub struct Sheet {
     pub(crate) rows: VecDeque<Vec<[f64; 3]>>,
     /// Ring strengths, newest first; each row has `edge_nodes.len() - 1` rings.
     pub(crate) gamma: VecDeque<Vec<f64>>,
+    /// Core radius of the segments of each ring column (from the local size of the edge panel
+    /// that shed it), and of each node column (the smaller of its neighbours).
+    pub(crate) core_col: Vec<f64>,
+    pub(crate) core_node: Vec<f64>,
 }
 
 impl Sheet {
-    pub(crate) fn new(kind: SheetKind, edge_nodes: Vec<usize>, edge_rings: Vec<usize>) -> Self {
+    pub(crate) fn new(kind: SheetKind, edge_nodes: Vec<usize>, edge_rings: Vec<usize>, core_col: Vec<f64>) -> Self {
+        let m = core_col.len();
+        let core_node = (0..=m)
+            .map(|j| {
+                let l = if j > 0 { core_col[j - 1] } else { f64::INFINITY };
+                let r = if j < m { core_col[j] } else { f64::INFINITY };
+                l.min(r)
+            })
+            .collect();
         Self {
+            core_col,
+            core_node,
             kind,
             sign: match kind {
                 SheetKind::TrailingEdge => 1.0,
@@ -140,7 +154,7 @@ impl Sheet {
                 let (a, b, g) = (node(k as isize - 1, j), node(k as isize - 1, j + 1), s * (g_here - g_prev));
                 match (&mut attached, k) {
                     (Some(att), 0) => att.push(a, b, g),
-                    _ => set.push(a, b, g),
+                    _ => set.push_cored(a, b, g, self.core_col[j]),
                 }
             }
         }
@@ -149,7 +163,7 @@ impl Sheet {
             for j in 0..=m {
                 let gl = if j > 0 { self.gamma[k][j - 1] } else { 0.0 };
                 let gr = if j < m { self.gamma[k][j] } else { 0.0 };
-                set.push(node(k as isize - 1, j), node(k as isize, j), s * (gl - gr));
+                set.push_cored(node(k as isize - 1, j), node(k as isize, j), s * (gl - gr), self.core_node[j]);
             }
         }
         if let Some((lines, dir)) = far {
@@ -157,7 +171,7 @@ impl Sheet {
             for j in 0..=m {
                 let gl = if j > 0 { self.gamma[k][j - 1] } else { 0.0 };
                 let gr = if j < m { self.gamma[k][j] } else { 0.0 };
-                lines.push(self.rows[k][j], dir, s * (gl - gr));
+                lines.push_cored(self.rows[k][j], dir, s * (gl - gr), self.core_node[j]);
             }
         }
     }
