@@ -84,6 +84,50 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!();
             println!("C1 {:.4} status {:?} cycle {:?} steps {} {:?} subit max {} mean {:.2}", inertia.c1, out.status, out.cycle.map(|c| (c.amplitude.to_degrees(), c.period, c.cycles, c.amplitude_change)), out.stats.steps, t0.elapsed(), out.stats.max_sub_iterations, out.stats.mean_sub_iterations);
         }
+        "forced" => {
+            let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+            let n = env("N", 8.0) as usize;
+            let sweep = env("SWEEP", 80.0);
+            let g = Geometry::new(Wing::delta(sweep.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let a = env("ALPHA", 20.0).to_radians();
+            let opts = UnsteadyOptions { time_step: env("DT", 0.125), wake_length: env("WL", 2.0), core_fraction: env("CF", 0.5), leading_edge_separation: env("LE", 1.0) > 0.5, kutta: match env("KUTTA", 0.0) as i32 { 1 => Kutta::Implicit, 2 => Kutta::ImplicitTrailingEdge, _ => Kutta::Explicit }, ..Default::default() };
+            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
+            let (_, b_ref, _) = ul.lattice().reference();
+            let k = env("K", 0.025);
+            let amp = env("AMP", 5.0).to_radians();
+            let omega = 2.0 * k / b_ref;
+            let period = 2.0 * std::f64::consts::PI / omega;
+            let hold = 5.0;
+            let t0 = Instant::now();
+            let out = ul.run(&Motion::ForcedRoll(ForcedRoll { phi0: 0.0, amplitude: amp, reduced_frequency: k, hold }), hold + 3.0 * period, None)?;
+            let h = &out.history;
+            for cyc in 0..3 {
+                let (mut ss, mut cs, mut nn) = (0.0, 0.0, 0usize);
+                for i in 0..h.time.len() {
+                    let tau = h.time[i] - hold - cyc as f64 * period;
+                    if (0.0..period).contains(&tau) { let th = omega * tau; ss += h.coefficients[i].Cl * th.sin(); cs += h.coefficients[i].Cl * th.cos(); nn += 1; }
+                }
+                let (cin, cq) = (2.0 * ss / nn as f64, 2.0 * cs / nn as f64);
+                let pbar = amp * omega * b_ref / 2.0;
+                println!("cycle {cyc}: Cl_phi {:.4} (Clbeta_eff {:.4})  Clp_eq {:.4}", cin / amp, cin / amp / a.sin(), cq / pbar);
+            }
+            println!("period {:.1} steps {} {:?}", period, out.stats.steps, t0.elapsed());
+        }
+        "debug" => {
+            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
+            let a = 20f64.to_radians();
+            let opts = UnsteadyOptions { time_step: 0.125, wake_length: 2.0, max_node_speed: 1e9, ..Default::default() };
+            let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
+            for steps in [1usize, 2, 3] {
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, steps as f64 * 0.125, None)?;
+                let g = &out.wake.bound_gamma;
+                let (nr, nc) = out.wake.bound_shape;
+                println!("steps {steps}: CN {:.4}", out.history.coefficients.last().unwrap().CN);
+                for i in [0, 1, nr - 1] { println!("  row {i}: {:?}", (0..nc).map(|j| format!("{:.4}", g[i * nc + j])).collect::<Vec<_>>()); }
+                for sh in &out.wake.sheets { println!("  {:?} row0 {:?}", sh.kind, sh.rows[0].iter().take(3).map(|p| format!("{:.3},{:.3},{:.3}", p[0], p[1], p[2])).collect::<Vec<_>>()); }
+            }
+        }
         _ => {}
     }
     Ok(())

@@ -51,7 +51,7 @@ pub use cycle::CycleMeasurement;
 pub use error::UnsteadyError;
 pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
-pub use options::{FarWake, UnsteadyOptions, separation_default};
+pub use options::{FarWake, Kutta, UnsteadyOptions, separation_default};
 pub use ring_lattice::RingLattice;
 pub use run::{History, Progress, RunOutcome, RunStats, RunStatus, SheetSnapshot, UnsteadyLattice, WakeSnapshot, run};
 pub use steady::{SteadySolution, steady_solve};

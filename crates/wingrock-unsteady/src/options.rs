@@ -17,6 +17,20 @@ pub enum FarWake {
     Truncate,
 }
 
+/// How the newest wake ring's circulation is set (the unsteady Kutta condition).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Kutta {
+    /// The edge ring's circulation at the previous step (Katz & Plotkin, §13.12): the influence
+    /// matrix stays constant.
+    Explicit,
+    /// The edge ring's circulation at the new step, solved with it: the newest rings' influence
+    /// joins the matrix, which is refactored every step.
+    Implicit,
+    /// Implicit at the trailing edge, explicit at the leading edge.
+    ImplicitTrailingEdge,
+}
+
 /// Numerical settings. Lengths are in root chords $c_r$, times in $c_r/V_\infty$, speeds in
 /// $V_\infty$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -26,14 +40,18 @@ pub struct UnsteadyOptions {
     /// Length of the force-free wake kept behind each edge, in $c_r$ of freestream travel
     /// (the number of wake rows is `ceil(wake_length / time_step)`).
     pub wake_length: f64,
-    /// Wake core radius as a fraction of the local panel size $\sqrt{A}$ of the edge panel that
-    /// shed the segment (Vatistas $n = 2$ core on every wake segment wherever it acts, and on
-    /// every bound segment where it acts on a wake node). Tying the core to the local panel keeps
-    /// it small beside the small panels near a pointed tip, where a global core would smear the
-    /// wake's influence on the nearest control points.
+    /// Wake core radius as a fraction of a panel size (Vatistas $n = 2$ core). Where the wake's
+    /// velocity is evaluated at its own nodes (the sheet's self-induction, which the core exists
+    /// to regularise) every segment, bound ones included, carries `core_fraction` times the mean
+    /// panel size $\sqrt{S/N}$. Where the wake acts on the wing (control points and bound
+    /// segments), each wake segment carries `core_fraction` times the local size $\sqrt{A}$ of
+    /// the edge panel that shed it: beside the small panels near a pointed tip a global core
+    /// would smear the wake's influence on the nearest control points.
     pub core_fraction: f64,
     /// The far-wake model.
     pub far_wake: FarWake,
+    /// The unsteady Kutta condition.
+    pub kutta: Kutta,
     /// Shed a sheet from the leading edge (separation at the sharp edge).
     pub leading_edge_separation: bool,
     /// Move wake nodes with the local velocity (force-free wake). `false` convects them with the
@@ -59,6 +77,7 @@ impl Default for UnsteadyOptions {
             wake_length: 3.0,
             core_fraction: 0.5,
             far_wake: FarWake::SemiInfinite,
+            kutta: Kutta::Explicit,
             leading_edge_separation: true,
             free_wake: true,
             max_node_speed: 5.0,

@@ -140,19 +140,15 @@ pub struct UnsteadyLattice {
     segments: Vec<BoundSegment>,
     mid: Vec<[f64; 3]>,
     vec: Vec<[f64; 3]>,
-    lu: PartialPivLu<f64>,
-    /// $\Gamma_x, \Gamma_y, \Gamma_z, \Gamma_p$.
-    unit: [Vec<f64>; 4],
+    /// The bound rings' influence matrix (normal wash at control points per unit circulation).
+    aic: Mat<f64>,
+    /// Right-hand sides of the four unit fields $V_{b,x}, V_{b,y}, V_{b,z}, p$.
+    unit_rhs: [Vec<f64>; 4],
     /// Bound-induced normal velocity at segment midpoints per unit ring circulation,
     /// row-major `n_seg x n_ring` (the planar lattice induces only $w$ in its own plane).
     bound_w: Vec<f64>,
-    /// `bound_w` times each unit solution.
-    unit_w: [Vec<f64>; 4],
     options: UnsteadyOptions,
     core: f64,
-    /// Core of each bound segment when it acts on a wake node: the wake core of the smaller
-    /// adjacent ring.
-    bound_core: Vec<f64>,
     alpha: f64,
 }
 
@@ -172,9 +168,19 @@ struct State {
 
 /// Everything about step $n+1$ that the sub-iterations hold fixed.
 struct Frozen {
+    /// Bound circulation from the explicit wake, and the four unit solutions, all with the
+    /// newest wake rings tied to their edge rings.
     gamma_w: Vec<f64>,
+    unit: [Vec<f64>; 4],
+    /// Bound-induced normal velocity at the segment midpoints of `gamma_w` and of each unit.
     w_w: Vec<f64>,
+    unit_w: [Vec<f64>; 4],
+    /// Velocity of the explicit wake (all rings but the newest) at the segment midpoints.
     u_mid: Vec<[f64; 3]>,
+    /// The edge ring whose circulation each newest wake ring carries, and the newest ring's
+    /// velocity per unit circulation at every segment midpoint (`k * n_seg + s`).
+    newest_ring: Vec<usize>,
+    newest_mid: Vec<[f64; 3]>,
     shedding: Vec<bool>,
 }
 
@@ -204,49 +210,25 @@ impl UnsteadyLattice {
                 bound_w[s * n + r] = ring_velocity(nodes, q, m, guard)[2];
             }
         }
-        let lu = aic.partial_piv_lu();
         let (yr, zr) = (lattice.moment_ref[1], lattice.moment_ref[2]);
-        let rhs = |f: &dyn Fn(usize) -> f64| {
-            let b = Mat::<f64>::from_fn(n, 1, |i, _| f(i));
-            let x = lu.solve(&b);
-            (0..n).map(|i| x[(i, 0)]).collect::<Vec<f64>>()
-        };
         let nrm = &lattice.normal;
         let cp = &lattice.control;
-        let unit = [
-            rhs(&|i| -nrm[i][0]),
-            rhs(&|i| -nrm[i][1]),
-            rhs(&|i| -nrm[i][2]),
+        let unit_rhs = [
+            (0..n).map(|i| -nrm[i][0]).collect(),
+            (0..n).map(|i| -nrm[i][1]).collect(),
+            (0..n).map(|i| -nrm[i][2]).collect(),
             // p = 1: the relative velocity gains (0, -(z - z_ref), y - y_ref)
-            rhs(&|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2])),
+            (0..n).map(|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2])).collect(),
         ];
-        let matvec = |g: &[f64]| -> Vec<f64> {
-            (0..segments.len())
-                .map(|s| bound_w[s * n..(s + 1) * n].iter().zip(g).map(|(a, b)| a * b).sum())
-                .collect()
-        };
-        let unit_w = [matvec(&unit[0]), matvec(&unit[1]), matvec(&unit[2]), matvec(&unit[3])];
         let core = options.core_fraction * lattice.panel_size;
-        let bound_core = segments
-            .iter()
-            .map(|s| {
-                s.rings
-                    .iter()
-                    .filter(|(_, sign)| *sign != 0.0)
-                    .map(|&(r, _)| options.core_fraction * lattice.area[r].sqrt())
-                    .fold(f64::INFINITY, f64::min)
-            })
-            .collect();
         Ok(Self {
-            bound_core,
             lattice,
             segments,
             mid,
             vec,
-            lu,
-            unit,
+            aic,
+            unit_rhs,
             bound_w,
-            unit_w,
             options,
             core,
             alpha,
@@ -301,11 +283,22 @@ impl UnsteadyLattice {
         sheets
     }
 
+    /// Whether the newest ring of this sheet is implicit (see [`crate::options::Kutta`]).
+    fn implicit(&self, kind: SheetKind) -> bool {
+        use crate::options::Kutta;
+        match self.options.kutta {
+            Kutta::Implicit => true,
+            Kutta::Explicit => false,
+            Kutta::ImplicitTrailingEdge => kind == SheetKind::TrailingEdge,
+        }
+    }
+
     /// The bound circulation for a roll state against a frozen wake solution.
-    fn gamma_of(&self, gamma_w: &[f64], vb: [f64; 3], p: f64, out: &mut [f64]) {
+    fn gamma_of(&self, frozen: &Frozen, vb: [f64; 3], p: f64, out: &mut [f64]) {
         let c = [vb[0], vb[1], vb[2], p];
+        let (g, u) = (&frozen.gamma_w, &frozen.unit);
         for (i, o) in out.iter_mut().enumerate() {
-            *o = gamma_w[i] + c[0] * self.unit[0][i] + c[1] * self.unit[1][i] + c[2] * self.unit[2][i] + c[3] * self.unit[3][i];
+            *o = g[i] + c[0] * u[0][i] + c[1] * u[1][i] + c[2] * u[2][i] + c[3] * u[3][i];
         }
     }
 
@@ -337,12 +330,14 @@ impl UnsteadyLattice {
                 continue;
             }
             let mp = self.mid[s];
-            let w_b = frozen.w_w[s]
-                + c[0] * self.unit_w[0][s]
-                + c[1] * self.unit_w[1][s]
-                + c[2] * self.unit_w[2][s]
-                + c[3] * self.unit_w[3][s];
-            let u = frozen.u_mid[s];
+            let uw = &frozen.unit_w;
+            let w_b = frozen.w_w[s] + c[0] * uw[0][s] + c[1] * uw[1][s] + c[2] * uw[2][s] + c[3] * uw[3][s];
+            let mut u = frozen.u_mid[s];
+            let ns = self.segments.len();
+            for (k, &r) in frozen.newest_ring.iter().enumerate() {
+                let v = frozen.newest_mid[k * ns + s];
+                u = [u[0] + gamma[r] * v[0], u[1] + gamma[r] * v[1], u[2] + gamma[r] * v[2]];
+            }
             let v = [
                 vb[0] + u[0],
                 vb[1] + u[1] - p * (mp[2] - r0[2]),
@@ -389,11 +384,11 @@ impl UnsteadyLattice {
         let lines = &mut scratch.lines;
         set.clear();
         lines.clear();
-        for (s, rc) in self.segments.iter().zip(&self.bound_core) {
-            set.push_cored(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma), *rc);
+        for s in &self.segments {
+            set.push(nodes[s.a], nodes[s.b], segment_gamma(s, &st.gamma));
         }
         for sh in &st.sheets {
-            sh.push_segments(nodes, set, None, closed.then_some((&mut *lines, far_dir)));
+            sh.push_segments(nodes, set, None, closed.then_some((&mut *lines, far_dir)), false);
         }
         let targets = &mut scratch.targets;
         targets.clear();
@@ -451,7 +446,14 @@ impl UnsteadyLattice {
                 })
                 .collect();
             sh.rows.push_front(new_row);
-            sh.gamma.push_front(sh.edge_rings.iter().map(|&r| st.gamma[r]).collect());
+            // implicit: the newest ring takes the edge ring's circulation at n+1 (zero in the
+            // explicit wake); explicit (Katz & Plotkin): the edge ring's circulation at n
+            let implicit = self.implicit(sh.kind);
+            sh.gamma.push_front(if implicit {
+                vec![0.0; sh.edge_rings.len()]
+            } else {
+                sh.edge_rings.iter().map(|&r| st.gamma[r]).collect()
+            });
             let max_rows = self.options.wake_rows();
             while sh.rows.len() > max_rows {
                 sh.rows.pop_back();
@@ -466,7 +468,7 @@ impl UnsteadyLattice {
         attached.clear();
         lines.clear();
         for sh in &st.sheets {
-            sh.push_segments(nodes, set, Some(&mut *attached), closed.then_some((&mut *lines, far_dir)));
+            sh.push_segments(nodes, set, Some(&mut *attached), closed.then_some((&mut *lines, far_dir)), true);
         }
         let none = SemiInfiniteSet::new(0.0);
         let add = |a: Vec<[f64; 3]>, b: Vec<[f64; 3]>| -> Vec<[f64; 3]> {
@@ -474,13 +476,69 @@ impl UnsteadyLattice {
         };
         let u_cp = add(induced_velocities(&l.control, set, lines), induced_velocities(&l.control, attached, &none));
         let u_mid = add(induced_velocities(&self.mid, set, lines), induced_velocities(&self.mid, attached, &none));
+        // the newest rings: unit influence on the control points joins the influence matrix in the
+        // edge rings' columns (the implicit unsteady Kutta condition)
         let n = l.len();
-        let b = Mat::<f64>::from_fn(n, 1, |i, _| -dot(u_cp[i], l.normal[i]));
-        let x = self.lu.solve(&b);
-        let gamma_w: Vec<f64> = (0..n).map(|i| x[(i, 0)]).collect();
-        let w_w: Vec<f64> = (0..self.segments.len())
-            .map(|s| self.bound_w[s * n..(s + 1) * n].iter().zip(&gamma_w).map(|(a, b)| a * b).sum())
-            .collect();
+        let ns = self.segments.len();
+        let guard = l.guard.iter().copied().fold(f64::INFINITY, f64::min);
+        let mut aic = self.aic.clone();
+        let mut newest_ring = Vec::new();
+        let mut newest_mid = Vec::new();
+        let mut unit_set = SegmentSet::new(0.0);
+        let mut unit_lines = SemiInfiniteSet::new(0.0);
+        for sh in &st.sheets {
+            if !self.implicit(sh.kind) {
+                continue;
+            }
+            let row0 = &sh.rows[0];
+            let last = sh.rows.len() == 1;
+            for j in 0..sh.edge_rings.len() {
+                let (e0, e1) = (nodes[sh.edge_nodes[j]], nodes[sh.edge_nodes[j + 1]]);
+                let sg = sh.sign;
+                unit_set.clear();
+                unit_lines.clear();
+                unit_set.push_cored(e0, e1, sg, guard);
+                unit_set.push_cored(e0, row0[j], -sg, sh.core_node[j]);
+                unit_set.push_cored(e1, row0[j + 1], sg, sh.core_node[j + 1]);
+                if last && closed {
+                    unit_lines.push_cored(row0[j], far_dir, -sg, sh.core_node[j]);
+                    unit_lines.push_cored(row0[j + 1], far_dir, sg, sh.core_node[j + 1]);
+                } else {
+                    unit_set.push_cored(row0[j], row0[j + 1], -sg, sh.core_col[j]);
+                }
+                let r = sh.edge_rings[j];
+                for c in 0..n {
+                    let v = unit_set.velocity_at(l.control[c]);
+                    let w = unit_lines.velocity_at(l.control[c]);
+                    aic[(c, r)] += dot([v[0] + w[0], v[1] + w[1], v[2] + w[2]], l.normal[c]);
+                }
+                newest_ring.push(r);
+                newest_mid.extend(self.mid.iter().map(|&m| {
+                    let v = unit_set.velocity_at(m);
+                    let w = unit_lines.velocity_at(m);
+                    [v[0] + w[0], v[1] + w[1], v[2] + w[2]]
+                }));
+            }
+        }
+        let lu: PartialPivLu<f64> = aic.partial_piv_lu();
+        let b = Mat::<f64>::from_fn(n, 5, |i, k| {
+            if k == 0 {
+                -dot(u_cp[i], l.normal[i])
+            } else {
+                self.unit_rhs[k - 1][i]
+            }
+        });
+        let x = lu.solve(&b);
+        let col = |k: usize| -> Vec<f64> { (0..n).map(|i| x[(i, k)]).collect() };
+        let gamma_w = col(0);
+        let unit = [col(1), col(2), col(3), col(4)];
+        let matvec = |g: &[f64]| -> Vec<f64> {
+            (0..ns)
+                .map(|s| self.bound_w[s * n..(s + 1) * n].iter().zip(g).map(|(a, b)| a * b).sum())
+                .collect()
+        };
+        let w_w = matvec(&gamma_w);
+        let unit_w = [matvec(&unit[0]), matvec(&unit[1]), matvec(&unit[2]), matvec(&unit[3])];
         let (nr, nc) = l.shape();
         let mut shedding = vec![false; self.segments.len()];
         for sh in &st.sheets {
@@ -495,8 +553,12 @@ impl UnsteadyLattice {
         }
         Ok(Frozen {
             gamma_w,
+            unit,
             w_w,
+            unit_w,
             u_mid,
+            newest_ring,
+            newest_mid,
             shedding,
         })
     }
@@ -599,7 +661,7 @@ impl UnsteadyLattice {
                     let residual = |p: f64, g1: &mut [f64], gd: &mut [f64]| {
                         let phi = phi_of(p);
                         let vb = body_freestream(self.alpha, phi, beta);
-                        self.gamma_of(&frozen.gamma_w, vb, p, g1);
+                        self.gamma_of(&frozen, vb, p, g1);
                         gdot(g1, gd, &st.gamma, &st.gamma_prev);
                         let (fv, mv) = self.force_moment(vb, p, g1, gd, &frozen);
                         let cl = self.coefficients(fv, mv, phi).Cl;
@@ -663,7 +725,7 @@ impl UnsteadyLattice {
                 None => motion.prescribed(t1, ref_span),
             };
             let vb1 = body_freestream(self.alpha, phi1, beta);
-            self.gamma_of(&frozen.gamma_w, vb1, p1, &mut gamma1);
+            self.gamma_of(&frozen, vb1, p1, &mut gamma1);
             gdot(&gamma1, &mut gamma_dot, &st.gamma, &st.gamma_prev);
             let (fv, mv) = self.force_moment(vb1, p1, &gamma1, &gamma_dot, &frozen);
             let coeffs = self.coefficients(fv, mv, phi1);
@@ -674,9 +736,19 @@ impl UnsteadyLattice {
                     time: t1,
                 });
             }
-            // commit step n+1
+            // commit step n+1; the newest wake rings take the edge rings' circulation
             std::mem::swap(&mut st.gamma_prev, &mut st.gamma);
             st.gamma.copy_from_slice(&gamma1);
+            for sh in st.sheets.iter_mut() {
+                if !self.implicit(sh.kind) {
+                    continue;
+                }
+                if let Some(front) = sh.gamma.front_mut() {
+                    for (g, &r) in front.iter_mut().zip(&sh.edge_rings) {
+                        *g = gamma1[r];
+                    }
+                }
+            }
             if st.roll_history >= 1 {
                 st.phi_prev = st.phi;
                 st.p_prev = st.p;

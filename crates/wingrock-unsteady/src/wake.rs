@@ -53,8 +53,9 @@ pub struct Sheet {
     pub(crate) rows: VecDeque<Vec<[f64; 3]>>,
     /// Ring strengths, newest first; each row has `edge_nodes.len() - 1` rings.
     pub(crate) gamma: VecDeque<Vec<f64>>,
-    /// Core radius of the segments of each ring column (from the local size of the edge panel
-    /// that shed it), and of each node column (the smaller of its neighbours).
+    /// Core radius of the segments of each ring column where they act on the wing (from the local
+    /// size of the edge panel that shed it), and of each node column (the smaller of its
+    /// neighbours).
     pub(crate) core_col: Vec<f64>,
     pub(crate) core_node: Vec<f64>,
 }
@@ -128,7 +129,11 @@ impl Sheet {
         set: &mut SegmentSet,
         mut attached: Option<&mut SegmentSet>,
         far: Option<(&mut SemiInfiniteSet, [f64; 3])>,
+        local_cores: bool,
     ) {
+        let inf = f64::INFINITY;
+        let col_core = |j: usize| if local_cores { self.core_col[j] } else { inf };
+        let node_core = |j: usize| if local_cores { self.core_node[j] } else { inf };
         let m = self.edge_nodes.len() - 1;
         let s = self.sign;
         let nrows = self.gamma.len();
@@ -154,7 +159,7 @@ impl Sheet {
                 let (a, b, g) = (node(k as isize - 1, j), node(k as isize - 1, j + 1), s * (g_here - g_prev));
                 match (&mut attached, k) {
                     (Some(att), 0) => att.push(a, b, g),
-                    _ => set.push_cored(a, b, g, self.core_col[j]),
+                    _ => push(set, a, b, g, col_core(j)),
                 }
             }
         }
@@ -163,7 +168,7 @@ impl Sheet {
             for j in 0..=m {
                 let gl = if j > 0 { self.gamma[k][j - 1] } else { 0.0 };
                 let gr = if j < m { self.gamma[k][j] } else { 0.0 };
-                set.push_cored(node(k as isize - 1, j), node(k as isize, j), s * (gl - gr), self.core_node[j]);
+                push(set, node(k as isize - 1, j), node(k as isize, j), s * (gl - gr), node_core(j));
             }
         }
         if let Some((lines, dir)) = far {
@@ -171,7 +176,11 @@ impl Sheet {
             for j in 0..=m {
                 let gl = if j > 0 { self.gamma[k][j - 1] } else { 0.0 };
                 let gr = if j < m { self.gamma[k][j] } else { 0.0 };
-                lines.push_cored(self.rows[k][j], dir, s * (gl - gr), self.core_node[j]);
+                if local_cores {
+                    lines.push_cored(self.rows[k][j], dir, s * (gl - gr), self.core_node[j]);
+                } else {
+                    lines.push(self.rows[k][j], dir, s * (gl - gr));
+                }
             }
         }
     }
@@ -181,5 +190,15 @@ impl Sheet {
         for row in &self.rows {
             out.extend_from_slice(row);
         }
+    }
+}
+
+/// Push with a given core, or the set's own core when `core` is infinite.
+#[inline]
+fn push(set: &mut SegmentSet, a: [f64; 3], b: [f64; 3], g: f64, core: f64) {
+    if core.is_finite() {
+        set.push_cored(a, b, g, core);
+    } else {
+        set.push(a, b, g);
     }
 }
