@@ -12,6 +12,7 @@ mod output;
 mod plots;
 mod sweep_case;
 mod sweep_cmd;
+mod unsteady_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
@@ -111,6 +112,24 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run the unsteady vortex lattice with leading-edge separation: an impulsive start, a
+    /// forced roll, or the wing free to roll on its sting (keys in docs/unsteady.md).
+    Unsteady {
+        /// The case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady].
+        case: PathBuf,
+        /// The motion; overrides `unsteady.motion`.
+        #[arg(long, value_parser = ["impulsive", "forced-roll", "free-roll"])]
+        motion: Option<String>,
+        /// Angle of attack in degrees; overrides `flight.alpha_deg`.
+        #[arg(long = "alpha-deg", allow_hyphen_values = true)]
+        alpha_deg: Option<f64>,
+        /// Write history.csv, result.json, wake.json and SVG plots into this directory.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print one JSON object (time histories, status, amplitude and period).
+        #[arg(long)]
+        json: bool,
+    },
     Validate {
         /// Regenerate this file (docs/validation.md): the table, then docs/validation/*.md verbatim.
         #[arg(long, conflicts_with = "check")]
@@ -176,6 +195,13 @@ fn main() -> ExitCode {
             json,
         } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json),
         Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()),
+        Command::Unsteady {
+            case,
+            motion,
+            alpha_deg,
+            out,
+            json,
+        } => unsteady_cmd::unsteady(&case, motion.as_deref(), alpha_deg, out.as_deref(), json),
     };
     match result {
         Ok(text) => {
