@@ -1,6 +1,7 @@
 //! The crate's one error type.
 
 use thiserror::Error;
+use wingrock_model::ModelError;
 
 /// Everything that can go wrong between a planform description and a derivative set.
 ///
@@ -125,38 +126,6 @@ pub enum AeroError {
         value: f64,
     },
 
-    /// An aerodynamic model returned a NaN or infinite coefficient.
-    #[error(
-        "non-finite {coefficient} = {value} at alpha = {alpha} rad, beta = {beta} rad, pbar = {pbar}, rbar = {rbar}"
-    )]
-    NonFiniteCoefficient {
-        /// Which coefficient (`rolling_moment`, `side_force`, ...).
-        coefficient: &'static str,
-        /// The value returned.
-        value: f64,
-        /// Angle of attack of the state, rad.
-        alpha: f64,
-        /// Sideslip of the state, rad.
-        beta: f64,
-        /// $\bar p$ of the state.
-        pbar: f64,
-        /// $\bar r$ of the state.
-        rbar: f64,
-    },
-
-    /// A table was asked for a value outside the range it tabulates (no extrapolation).
-    #[error("{field} = {value} is outside the tabulated range [{min}, {max}]")]
-    OutOfTableRange {
-        /// The independent variable (`alpha`, `beta`, `pbar`, `rbar`), in the table's units (rad for angles).
-        field: &'static str,
-        /// The value asked for.
-        value: f64,
-        /// Smallest tabulated value.
-        min: f64,
-        /// Largest tabulated value.
-        max: f64,
-    },
-
     /// A user table is malformed (wrong lengths, unsorted or repeated breakpoints, NaN entries).
     #[error("malformed table {table}: {detail}")]
     MalformedTable {
@@ -165,6 +134,22 @@ pub enum AeroError {
         /// What is wrong, with the offending index and value.
         detail: String,
     },
+
+    /// A user table, the average-conditions recipe or a model call through the
+    /// [`AerodynamicModel`](wingrock_model::AerodynamicModel) interface failed.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+}
+
+/// A lattice failure seen through the model interface: [`ModelError::Backend`] with this
+/// error as its source, unless it already is a [`ModelError`].
+impl From<AeroError> for ModelError {
+    fn from(e: AeroError) -> Self {
+        match e {
+            AeroError::Model(m) => m,
+            other => ModelError::backend("vortex lattice", other),
+        }
+    }
 }
 
 /// Check that `value` is finite and strictly positive.

@@ -46,7 +46,6 @@ pub mod kernels;
 pub mod lattice;
 pub mod loads;
 pub mod model;
-pub mod oracle;
 pub mod solve;
 
 pub use derivatives::{AxisDerivatives, StabilityDerivatives};
@@ -56,17 +55,17 @@ pub use influence_matrix::{AssembledMatrices, InfluenceMatrix, SolverOptions, Wa
 pub use lattice::{Lattice, LatticeSpec, Spacing, Surface};
 pub use loads::{BodyCoefficients, LoadTable, Loads, StabilityCoefficients, StripLoad};
 pub use model::AeroModel;
-pub use oracle::{AeroState, AerodynamicModel, Coefficients};
 pub use solve::{FlightState, UnitSolutions};
 
-// The average-condition recipe (spec §3) and user-data models (issue 4).
-pub mod average_conditions;
-pub mod tabulated;
-pub use average_conditions::{
-    AverageDerivatives, LinearDerivatives, Reading, RecipeOptions, SideslipSample, YawRateDerivatives,
-    average_derivatives, average_derivatives_from, linear_derivatives,
+// The model interface, the average-conditions recipe and the user-data models live in
+// `wingrock-model`, so that the solvers need no linear algebra; they are re-exported here under
+// their former paths.
+pub use wingrock_model::{
+    AeroState, AerodynamicModel, AverageDerivatives, CoefficientGrid, Coefficients, DerivativeTable, GriddedAero,
+    LinearDerivatives, ModelError, PolynomialAero, Reading, RecipeOptions, SideslipSample, YawRateColumns,
+    YawRateDerivatives, average_conditions, average_derivatives, average_derivatives_from, linear_derivatives, oracle,
+    tabulated,
 };
-pub use tabulated::{CoefficientGrid, DerivativeTable, GriddedAero, PolynomialAero, YawRateColumns};
 
 // Vortex lift and nonlinear lateral aerodynamics (issue 4): suction → vortex lift → breakdown →
 // the nonlinear oracle.

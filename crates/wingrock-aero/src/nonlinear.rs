@@ -31,12 +31,12 @@ use crate::influence_matrix::SolverOptions;
 use crate::lattice::LatticeSpec;
 use crate::loads::{Loads, to_stability};
 use crate::model::AeroModel;
-use crate::oracle::{AeroState, AerodynamicModel, Coefficients};
 use crate::solve::FlightState;
 use crate::suction::{Side, SuctionModel, wake_yaw};
 use crate::vortex_lift::{VortexLiftGeometry, increment, retained_fraction};
 use serde::Serialize;
 use std::sync::Arc;
+use wingrock_model::{AeroState, AerodynamicModel, Coefficients, ModelError};
 
 /// Which effects the nonlinear model includes (module docs).
 #[derive(Debug, Clone, PartialEq)]
@@ -387,7 +387,7 @@ impl VortexLatticeOracle {
 }
 
 impl AerodynamicModel for VortexLatticeOracle {
-    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, AeroError> {
+    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, ModelError> {
         let s = FlightState::new(state.alpha, state.beta, state.pbar, 0.0, state.rbar)?;
         let l = self.evaluate(&s).loads;
         Ok(Coefficients {

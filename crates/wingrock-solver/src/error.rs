@@ -5,9 +5,9 @@
 //! is reported as [`crate::Outcome::NoLimitCycle`], never as an error.
 
 use thiserror::Error;
-use wingrock_aero::AeroError;
 use wingrock_asymptotic::AsymptoticError;
 use wingrock_dynamics::DynamicsError;
+use wingrock_model::ModelError;
 
 /// Everything that can go wrong in `wingrock-solver`.
 ///
@@ -47,7 +47,7 @@ pub enum SolverError {
     Asymptotic(#[from] AsymptoticError),
     /// The aerodynamic model failed (or was asked for a state outside its tables).
     #[error("aerodynamics: {0}")]
-    Aero(#[from] AeroError),
+    Aero(#[from] ModelError),
     /// The refinement of an onset angle of attack did not converge.
     #[error(
         "onset alpha between {alpha_low} and {alpha_high} rad not refined after {iterations} Brent iterations (bracket width {width:e} rad)"

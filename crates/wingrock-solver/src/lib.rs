@@ -12,7 +12,7 @@
 //! * [`onset_alpha`](mod@onset_alpha): the onset angle of attack from an aerodynamic model
 //!   (bracketing and Brent on the small-amplitude damping, super/subcritical label);
 //! * [`outer_iteration`](mod@outer_iteration): the paper's aero–dynamics iteration at the average
-//!   dynamic conditions (Eqs. 23–26, spec §3), from any [`wingrock_aero::AerodynamicModel`];
+//!   dynamic conditions (Eqs. 23–26, spec §3), from any [`wingrock_model::AerodynamicModel`];
 //! * [`outcome`]: limit cycles, or the reason there is none (A ≤ 0, Ω² ≤ 0, no admissible
 //!   root, not converged, H undefined);
 //! * [`predict`](mod@predict): 1-DOF through `wingrock-asymptotic`, 3-DOF through the two above.

@@ -3,7 +3,7 @@
 //! grid and refining with Brent's method.
 //!
 //! The indicator σ(α) is the growth rate of the oscillatory mode of the trim, 1/s, from the
-//! zero-amplitude derivatives ([`wingrock_aero::linear_derivatives`], R3's
+//! zero-amplitude derivatives ([`wingrock_model::linear_derivatives`], R3's
 //! $C_{l_{p0}} = C_{l_{pt}}(0,0)$):
 //!
 //! * 1-DOF ([`OnsetCriterion::RollDamping`]): $\sigma = L_{p0}/2$, the real part of the
@@ -32,13 +32,13 @@ use crate::onset::lateral_eigenvalues;
 use crate::predict::Dof;
 use serde::Serialize;
 use std::f64::consts::PI;
-use wingrock_aero::AerodynamicModel;
-use wingrock_aero::average_conditions::{
-    DEFAULT_LIMIT_STEP, LinearDerivatives, PAPER_START_BETA, Reading, RecipeOptions, average_derivatives,
-    linear_derivatives,
-};
 use wingrock_dynamics::{
     BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, MassProperties, ReferenceGeometry,
+};
+use wingrock_model::AerodynamicModel;
+use wingrock_model::average_conditions::{
+    DEFAULT_LIMIT_STEP, LinearDerivatives, PAPER_START_BETA, Reading, RecipeOptions, average_derivatives,
+    linear_derivatives,
 };
 
 /// Which small-amplitude damping defines the onset.

@@ -9,7 +9,7 @@
 //!    $C_{l_\beta}$ at $\beta_{ave}$ (1-DOF); for 3-DOF Eq. 20, $\Omega^2 = -G\bar L_\beta$ with
 //!    $G = \sin\alpha_s$ at the first iteration, then the Ω of the previous cycle;
 //! 3. sets $\bar p_{ave} = \Omega A_k b/(4V)$ (Eq. 25) and evaluates the derivatives at the
-//!    average conditions ([`wingrock_aero::average_conditions`], R1 or R3);
+//!    average conditions ([`wingrock_model::average_conditions`], R1 or R3);
 //! 4. solves for the limit cycle with [`predict()`](crate::predict()) (1-DOF: Eq. 9 or
 //!    averaging; 3-DOF: the paper's Eqs. 19–22 or HB1);
 //! 5. sets $\beta_{new} = (A/2)\,G$ with $G = \sin\alpha_s$ (the paper) or the cycle's own
@@ -31,15 +31,15 @@ use crate::error::SolverError;
 use crate::outcome::{LimitCycle, NoLimitCycleReason, Outcome};
 use crate::predict::{AMPLITUDE_MAX, Dof, Method, PredictOptions, predict};
 use serde::{Deserialize, Serialize};
-use wingrock_aero::average_conditions::{
-    AverageDerivatives, DEFAULT_LIMIT_STEP, PAPER_START_BETA, Reading, RecipeOptions, SideslipSample,
-    average_derivatives_from,
-};
-use wingrock_aero::{AeroError, AerodynamicModel};
 use wingrock_dynamics::{
     BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, Kinematics, MassProperties,
     ReferenceGeometry,
 };
+use wingrock_model::average_conditions::{
+    AverageDerivatives, DEFAULT_LIMIT_STEP, PAPER_START_BETA, Reading, RecipeOptions, SideslipSample,
+    average_derivatives_from,
+};
+use wingrock_model::{AerodynamicModel, ModelError};
 
 /// Ratio $\Delta_k/\Delta_{k-1}$ of successive corrections below which the iteration is
 /// declared oscillating and under-relaxed from then on.
@@ -484,7 +484,7 @@ fn validate(flight: &FlightCondition, mass: &MassProperties, o: &OuterIterationO
         return invalid("outer.relaxation", o.relaxation, "a relaxation factor in (0, 1]");
     }
     if !(o.limit_step.is_finite() && o.limit_step > 0.0) {
-        return Err(AeroError::InvalidInput {
+        return Err(ModelError::InvalidInput {
             field: "outer.limit_step",
             value: o.limit_step,
             expected: "a finite step > 0",

@@ -5,8 +5,8 @@
 use crate::common::*;
 use crate::oracles::*;
 use std::f64::consts::PI;
-use wingrock_aero::PolynomialAero;
 use wingrock_dynamics::{BarredDerivatives, Case, Derivatives};
+use wingrock_model::PolynomialAero;
 use wingrock_solver::{Criticality, Dof, OnsetCriterion, OnsetOptions, SolverError, lateral_matrix, onset_alpha};
 
 const DEG: f64 = PI / 180.0;

@@ -1,11 +1,11 @@
 //! Synthetic aerodynamic oracles for the outer-iteration and onset tests: the Eq. 2–3 model of
-//! a derivative set, through `wingrock_aero::PolynomialAero` (so the user-data path is tested
+//! a derivative set, through `wingrock_model::PolynomialAero` (so the user-data path is tested
 //! end to end).
 
 #![allow(dead_code)] // each test module uses a different subset
 
-use wingrock_aero::{DerivativeTable, PolynomialAero};
 use wingrock_dynamics::{Case, Derivatives};
+use wingrock_model::{DerivativeTable, PolynomialAero};
 
 /// One α row of a derivative table.
 pub fn row(d: &Derivatives) -> [f64; 16] {

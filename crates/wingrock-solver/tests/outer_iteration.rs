@@ -5,8 +5,8 @@
 use crate::common::*;
 use crate::oracles::*;
 use std::f64::consts::PI;
-use wingrock_aero::{AeroError, Reading};
 use wingrock_dynamics::{Case, Kinematics};
+use wingrock_model::{ModelError, Reading};
 use wingrock_solver::{
     BetaUpdate, Dof, Method, NoLimitCycleReason, OuterIterationOptions, OuterOutcome, PredictOptions, SolverError,
     outer_iteration, predict,
@@ -363,7 +363,7 @@ fn bad_inputs_and_out_of_table_states_are_errors() {
     flight.alpha_s = 70f64.to_radians(); // outside the oracle's 5°–60°
     let e = outer_iteration(&oracle, &flight, &case.mass, &one_dof(Reading::Paper)).unwrap_err();
     assert!(
-        matches!(e, SolverError::Aero(AeroError::OutOfTableRange { field: "alpha", .. })),
+        matches!(e, SolverError::Aero(ModelError::OutOfTableRange { field: "alpha", .. })),
         "{e}"
     );
     for opts in [

@@ -7,9 +7,9 @@
 use crate::error::SweepError;
 use std::sync::Arc;
 use wingrock_aero::{
-    AeroError, AeroModel, AeroState, AerodynamicModel, Coefficients, DerivativeTable, FlightState, Geometry,
-    LatticeSpec, NonlinearOptions, PolynomialAero, SolverOptions, VortexLatticeOracle,
+    AeroError, AeroModel, FlightState, Geometry, LatticeSpec, NonlinearOptions, SolverOptions, VortexLatticeOracle,
 };
+use wingrock_model::{AeroState, AerodynamicModel, Coefficients, DerivativeTable, ModelError, PolynomialAero};
 
 /// An aerodynamic model shared between the rayon workers of a sweep.
 pub type SharedModel = Arc<dyn AerodynamicModel + Send + Sync>;
@@ -178,7 +178,7 @@ impl PotentialFlow {
 }
 
 impl AerodynamicModel for PotentialFlow {
-    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, AeroError> {
+    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, ModelError> {
         let state = FlightState::new(s.alpha, s.beta, s.pbar, 0.0, s.rbar)?;
         let l = self.model.loads(&state);
         Ok(Coefficients {

@@ -3,7 +3,7 @@
 use crate::detail::CycleDetail;
 use crate::spec::FlightPoint;
 use serde::Serialize;
-use wingrock_aero::LinearDerivatives;
+use wingrock_model::LinearDerivatives;
 use wingrock_solver::{LimitCycle, LinearStability, OnsetAlpha, OnsetReport, OuterIteration, OuterOutcome};
 
 /// One configuration as swept.

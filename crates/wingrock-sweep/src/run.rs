@@ -18,8 +18,8 @@ use crate::results::{AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, Series
 use crate::spec::{ALPHA_MATCH, Configuration, DetailSelection, FlightPoint, SweepOptions, SweepSpec};
 use rayon::prelude::*;
 use std::time::Instant;
-use wingrock_aero::{AerodynamicModel, LinearDerivatives, linear_derivatives};
 use wingrock_dynamics::{BarredDerivatives, Case, Derivatives, Eq5Roll, ReferenceGeometry};
+use wingrock_model::{AerodynamicModel, LinearDerivatives, linear_derivatives};
 use wingrock_solver::{
     Dof, LinearStability, OnsetOptions, OuterOutcome, SolverError, linear_stability_3dof, linear_stability_roll,
     onset_alpha, outer_iteration,

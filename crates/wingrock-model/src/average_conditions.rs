@@ -33,7 +33,7 @@
 //! $\bar r = rb/2V$, per radian; a positive damping coefficient is destabilising (the paper's
 //! sign convention).
 
-use crate::error::AeroError;
+use crate::error::ModelError;
 use crate::oracle::{AeroState, AerodynamicModel, Coefficients};
 use serde::{Deserialize, Serialize};
 
@@ -195,7 +195,7 @@ pub struct SideslipSample {
 impl SideslipSample {
     /// Evaluate the two states (2 oracle calls). `beta_ave` must be finite and > 0, `alpha`
     /// finite.
-    pub fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, alpha: f64, beta_ave: f64) -> Result<Self, AeroError> {
+    pub fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, alpha: f64, beta_ave: f64) -> Result<Self, ModelError> {
         check_finite("alpha", alpha)?;
         check_positive("beta_ave", beta_ave)?;
         let at_trim = evaluate(model, state(alpha, 0.0, 0.0, 0.0))?;
@@ -235,7 +235,7 @@ pub fn average_derivatives<M: AerodynamicModel + ?Sized>(
     beta_ave: f64,
     pbar_ave: f64,
     options: &RecipeOptions,
-) -> Result<AverageDerivatives, AeroError> {
+) -> Result<AverageDerivatives, ModelError> {
     let sample = SideslipSample::evaluate(model, alpha, beta_ave)?;
     average_derivatives_from(model, &sample, pbar_ave, options)
 }
@@ -247,7 +247,7 @@ pub fn average_derivatives_from<M: AerodynamicModel + ?Sized>(
     sample: &SideslipSample,
     pbar_ave: f64,
     options: &RecipeOptions,
-) -> Result<AverageDerivatives, AeroError> {
+) -> Result<AverageDerivatives, ModelError> {
     check_positive("pbar_ave", pbar_ave)?;
     check_positive("limit_step", options.limit_step)?;
     let (alpha, beta) = (sample.alpha, sample.beta_ave);
@@ -363,7 +363,7 @@ pub fn linear_derivatives<M: AerodynamicModel + ?Sized>(
     alpha: f64,
     h: f64,
     yaw_rate: bool,
-) -> Result<LinearDerivatives, AeroError> {
+) -> Result<LinearDerivatives, ModelError> {
     check_finite("alpha", alpha)?;
     check_positive("limit_step", h)?;
     let mut calls = 0;
@@ -448,7 +448,7 @@ fn state(alpha: f64, beta: f64, pbar: f64, rbar: f64) -> AeroState {
 }
 
 /// One oracle call, with every coefficient checked finite.
-pub(crate) fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, s: AeroState) -> Result<Coefficients, AeroError> {
+pub(crate) fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, s: AeroState) -> Result<Coefficients, ModelError> {
     let c = model.coefficients(&s)?;
     for (coefficient, value) in [
         ("lift", c.lift),
@@ -459,7 +459,7 @@ pub(crate) fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, s: AeroState) ->
         ("yawing_moment", c.yawing_moment),
     ] {
         if !value.is_finite() {
-            return Err(AeroError::NonFiniteCoefficient {
+            return Err(ModelError::NonFiniteCoefficient {
                 coefficient,
                 value,
                 alpha: s.alpha,
@@ -472,11 +472,11 @@ pub(crate) fn evaluate<M: AerodynamicModel + ?Sized>(model: &M, s: AeroState) ->
     Ok(c)
 }
 
-fn check_finite(field: &'static str, value: f64) -> Result<f64, AeroError> {
+fn check_finite(field: &'static str, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(AeroError::InvalidInput {
+        Err(ModelError::InvalidInput {
             field,
             value,
             expected: "a finite number",
@@ -484,11 +484,11 @@ fn check_finite(field: &'static str, value: f64) -> Result<f64, AeroError> {
     }
 }
 
-fn check_positive(field: &'static str, value: f64) -> Result<f64, AeroError> {
+fn check_positive(field: &'static str, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(AeroError::InvalidInput {
+        Err(ModelError::InvalidInput {
             field,
             value,
             expected: "a finite number > 0",
@@ -514,7 +514,7 @@ mod tests {
     }
 
     impl AerodynamicModel for Synthetic {
-        fn coefficients(&self, s: &AeroState) -> Result<Coefficients, AeroError> {
+        fn coefficients(&self, s: &AeroState) -> Result<Coefficients, ModelError> {
             Ok(Coefficients {
                 lift: 1.0,
                 drag: 0.5,
@@ -618,7 +618,7 @@ mod tests {
             (0.1, -1.0, "pbar_ave"),
         ] {
             match average_derivatives(&Synthetic, 0.5, beta, pbar, &opts) {
-                Err(AeroError::InvalidInput { field: f, .. }) => assert_eq!(f, field),
+                Err(ModelError::InvalidInput { field: f, .. }) => assert_eq!(f, field),
                 other => panic!("expected InvalidInput for {field}, got {other:?}"),
             }
         }
@@ -628,7 +628,7 @@ mod tests {
     fn a_non_finite_coefficient_is_an_error() {
         struct Broken;
         impl AerodynamicModel for Broken {
-            fn coefficients(&self, s: &AeroState) -> Result<Coefficients, AeroError> {
+            fn coefficients(&self, s: &AeroState) -> Result<Coefficients, ModelError> {
                 Ok(Coefficients {
                     rolling_moment: if s.pbar > 0.0 { f64::NAN } else { 0.0 },
                     ..Default::default()
@@ -644,7 +644,7 @@ mod tests {
         let e = average_derivatives(&Broken, 0.5, 0.1, 0.01, &RecipeOptions::default()).unwrap_err();
         assert!(matches!(
             e,
-            AeroError::NonFiniteCoefficient {
+            ModelError::NonFiniteCoefficient {
                 coefficient: "rolling_moment",
                 ..
             }

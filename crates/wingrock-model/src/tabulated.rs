@@ -17,12 +17,12 @@
 //! damping derivatives are **secant** slopes (spec FLAG N2), so the recipe of
 //! [`crate::average_conditions`] in its R3 reading returns them unchanged.
 //!
-//! Neither extrapolates: a state outside the tables is an [`AeroError::OutOfTableRange`].
+//! Neither extrapolates: a state outside the tables is an [`ModelError::OutOfTableRange`].
 //! Angles in **radians** (convert at the input edge), body axes, $\bar p = pb/2V$,
 //! $\bar r = rb/2V$, per radian. A table with a single α row is valid at that α only (within
 //! [`SINGLE_POINT_TOLERANCE`]): data measured at one angle of attack say nothing about others.
 
-use crate::error::AeroError;
+use crate::error::ModelError;
 use crate::oracle::{AeroState, AerodynamicModel, Coefficients};
 use serde::{Deserialize, Serialize};
 
@@ -120,7 +120,7 @@ pub struct PolynomialAero {
 impl PolynomialAero {
     /// Validate `table` (α finite and strictly increasing; each column one finite value per α)
     /// and the reference span b and area S (finite, > 0).
-    pub fn new(table: &DerivativeTable, reference_span: f64, reference_area: f64) -> Result<Self, AeroError> {
+    pub fn new(table: &DerivativeTable, reference_span: f64, reference_area: f64) -> Result<Self, ModelError> {
         positive("reference_span", reference_span)?;
         positive("reference_area", reference_area)?;
         axis("derivatives.alpha", &table.alpha, 1)?;
@@ -172,8 +172,8 @@ impl PolynomialAero {
 
 impl AerodynamicModel for PolynomialAero {
     /// Eqs. 2–3 with the derivatives interpolated linearly in α; an α outside the table is
-    /// [`AeroError::OutOfTableRange`].
-    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, AeroError> {
+    /// [`ModelError::OutOfTableRange`].
+    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, ModelError> {
         state_finite(s)?;
         let (i, t) = locate("alpha", &self.alpha, s.alpha)?;
         let at = |c: Col| lerp(&self.columns[c as usize], i, t);
@@ -282,14 +282,14 @@ impl GriddedAero {
     /// Validate the grid: axes finite and strictly increasing (α one or more points, β and
     /// $\bar p$ two or more), every array of the right shape and finite, β starting at 0 when
     /// mirrored; reference span b and area S finite and > 0.
-    pub fn new(grid: &CoefficientGrid, reference_span: f64, reference_area: f64) -> Result<Self, AeroError> {
+    pub fn new(grid: &CoefficientGrid, reference_span: f64, reference_area: f64) -> Result<Self, ModelError> {
         positive("reference_span", reference_span)?;
         positive("reference_area", reference_area)?;
         axis("grid.alpha", &grid.alpha, 1)?;
         axis("grid.beta", &grid.beta, 2)?;
         axis("grid.pbar", &grid.pbar, 2)?;
         if grid.mirror_symmetric && grid.beta[0] != 0.0 {
-            return Err(AeroError::MalformedTable {
+            return Err(ModelError::MalformedTable {
                 table: "grid.beta",
                 detail: format!(
                     "mirror_symmetric needs the beta axis to start at 0 (it starts at {})",
@@ -349,8 +349,8 @@ impl GriddedAero {
 
 impl AerodynamicModel for GriddedAero {
     /// Trilinear interpolation in $(\alpha, \beta, \bar p)$ plus the linear yaw-rate term; a
-    /// state outside the grid (after mirroring, if enabled) is [`AeroError::OutOfTableRange`].
-    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, AeroError> {
+    /// state outside the grid (after mirroring, if enabled) is [`ModelError::OutOfTableRange`].
+    fn coefficients(&self, s: &AeroState) -> Result<Coefficients, ModelError> {
         state_finite(s)?;
         let mirror = self.mirror_symmetric && s.beta < 0.0;
         let sign = if mirror { -1.0 } else { 1.0 };
@@ -370,7 +370,7 @@ impl AerodynamicModel for GriddedAero {
                 cy += lerp(&y.cy_r, a.0, a.1) * rbar;
             }
             None if rbar != 0.0 => {
-                return Err(AeroError::OutOfTableRange {
+                return Err(ModelError::OutOfTableRange {
                     field: "rbar",
                     value: s.rbar,
                     min: 0.0,
@@ -414,9 +414,9 @@ fn lerp(v: &[f64], i: usize, t: f64) -> f64 {
 
 /// The cell `i` (with `axis[i] <= x <= axis[i+1]`) and fraction `t` in [0, 1] of `x`; a
 /// one-point axis gives (0, 0) within [`SINGLE_POINT_TOLERANCE`].
-fn locate(field: &'static str, axis: &[f64], x: f64) -> Result<(usize, f64), AeroError> {
+fn locate(field: &'static str, axis: &[f64], x: f64) -> Result<(usize, f64), ModelError> {
     let (lo, hi) = (axis[0], axis[axis.len() - 1]);
-    let out = || AeroError::OutOfTableRange {
+    let out = || ModelError::OutOfTableRange {
         field,
         value: x,
         min: lo,
@@ -438,22 +438,22 @@ fn locate(field: &'static str, axis: &[f64], x: f64) -> Result<(usize, f64), Aer
     Ok((i, (x - axis[i]) / (axis[j] - axis[i])))
 }
 
-fn axis(name: &'static str, v: &[f64], min_len: usize) -> Result<(), AeroError> {
+fn axis(name: &'static str, v: &[f64], min_len: usize) -> Result<(), ModelError> {
     if v.len() < min_len {
-        return Err(AeroError::MalformedTable {
+        return Err(ModelError::MalformedTable {
             table: name,
             detail: format!("{} breakpoint(s), expected at least {min_len}", v.len()),
         });
     }
     for (i, &x) in v.iter().enumerate() {
         if !x.is_finite() {
-            return Err(AeroError::MalformedTable {
+            return Err(ModelError::MalformedTable {
                 table: name,
                 detail: format!("entry {i} is {x}, expected a finite number"),
             });
         }
         if i > 0 && x <= v[i - 1] {
-            return Err(AeroError::MalformedTable {
+            return Err(ModelError::MalformedTable {
                 table: name,
                 detail: format!(
                     "entry {i} = {x} is not above entry {} = {}: breakpoints must be strictly increasing",
@@ -466,15 +466,15 @@ fn axis(name: &'static str, v: &[f64], min_len: usize) -> Result<(), AeroError> 
     Ok(())
 }
 
-fn values(name: &'static str, v: &[f64], n: usize, axis_name: &str) -> Result<(), AeroError> {
+fn values(name: &'static str, v: &[f64], n: usize, axis_name: &str) -> Result<(), ModelError> {
     if v.len() != n {
-        return Err(AeroError::MalformedTable {
+        return Err(ModelError::MalformedTable {
             table: name,
             detail: format!("{} values, expected {n} (one per {axis_name} breakpoint)", v.len()),
         });
     }
     if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-        return Err(AeroError::MalformedTable {
+        return Err(ModelError::MalformedTable {
             table: name,
             detail: format!("entry {i} is {x}, expected a finite number"),
         });
@@ -486,8 +486,8 @@ fn flatten(
     name: &'static str,
     g: &[Vec<Vec<f64>>],
     (na, nb, np): (usize, usize, usize),
-) -> Result<Vec<f64>, AeroError> {
-    let shape_err = |detail: String| AeroError::MalformedTable { table: name, detail };
+) -> Result<Vec<f64>, ModelError> {
+    let shape_err = |detail: String| ModelError::MalformedTable { table: name, detail };
     if g.len() != na {
         return Err(shape_err(format!("{} alpha slices, expected {na}", g.len())));
     }
@@ -517,11 +517,11 @@ fn flatten(
     Ok(out)
 }
 
-fn positive(field: &'static str, value: f64) -> Result<f64, AeroError> {
+fn positive(field: &'static str, value: f64) -> Result<f64, ModelError> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(AeroError::InvalidInput {
+        Err(ModelError::InvalidInput {
             field,
             value,
             expected: "a finite number > 0",
@@ -529,10 +529,10 @@ fn positive(field: &'static str, value: f64) -> Result<f64, AeroError> {
     }
 }
 
-fn state_finite(s: &AeroState) -> Result<(), AeroError> {
+fn state_finite(s: &AeroState) -> Result<(), ModelError> {
     for (field, value) in [("alpha", s.alpha), ("beta", s.beta), ("pbar", s.pbar), ("rbar", s.rbar)] {
         if !value.is_finite() {
-            return Err(AeroError::InvalidInput {
+            return Err(ModelError::InvalidInput {
                 field,
                 value,
                 expected: "a finite number",
@@ -595,13 +595,13 @@ mod tests {
         };
         assert!(matches!(
             m.coefficients(&s),
-            Err(AeroError::OutOfTableRange { field: "alpha", .. })
+            Err(ModelError::OutOfTableRange { field: "alpha", .. })
         ));
         let mut t = linear_in_alpha();
         t.cl_pp = Some(vec![1.0]);
         assert!(matches!(
             PolynomialAero::new(&t, 0.35, 0.18),
-            Err(AeroError::MalformedTable {
+            Err(ModelError::MalformedTable {
                 table: "derivatives.cl_pp",
                 ..
             })
@@ -610,7 +610,7 @@ mod tests {
         t.alpha = vec![0.5, 0.5];
         assert!(matches!(
             PolynomialAero::new(&t, 0.35, 0.18),
-            Err(AeroError::MalformedTable {
+            Err(ModelError::MalformedTable {
                 table: "derivatives.alpha",
                 ..
             })
@@ -712,12 +712,12 @@ mod tests {
         let far = AeroState { beta: 0.5, ..s };
         assert!(matches!(
             m.coefficients(&far),
-            Err(AeroError::OutOfTableRange { field: "beta", .. })
+            Err(ModelError::OutOfTableRange { field: "beta", .. })
         ));
         let yawing = AeroState { rbar: 0.01, ..s };
         assert!(matches!(
             m.coefficients(&yawing),
-            Err(AeroError::OutOfTableRange { field: "rbar", .. })
+            Err(ModelError::OutOfTableRange { field: "rbar", .. })
         ));
     }
 
@@ -726,7 +726,7 @@ mod tests {
         let (mut g, _) = trilinear_grid(false);
         g.rolling_moment[1][2].pop();
         match GriddedAero::new(&g, 1.0, 1.0) {
-            Err(AeroError::MalformedTable { table, detail }) => {
+            Err(ModelError::MalformedTable { table, detail }) => {
                 assert_eq!(table, "grid.rolling_moment");
                 assert!(detail.contains("[1][2]"), "{detail}");
             }

@@ -7,7 +7,7 @@
 //! $\bar r = rb/2V$ with body-axis rates; $C_l$ positive right wing down; coefficients referred
 //! to the model's own reference values ($S$, $b$, $\bar c$).
 
-use crate::error::AeroError;
+use crate::error::ModelError;
 
 /// A quasi-steady aerodynamic state, body axes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -46,7 +46,7 @@ pub struct Coefficients {
 /// them are secant slopes (spec FLAG N2).
 pub trait AerodynamicModel: Sync {
     /// Body-axis coefficients at `state`.
-    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, AeroError>;
+    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, ModelError>;
 
     /// Reference span b used to nondimensionalise the rates and moments, length units.
     fn reference_span(&self) -> f64;

@@ -1,0 +1,170 @@
+//! The layering of docs/ARCHITECTURE.md, enforced on the workspace manifests.
+//!
+//! `cargo metadata --no-deps` lists every workspace crate with the dependencies it declares; it
+//! reads only the manifests (no resolution, no network), so the test takes well under a second.
+//! Rules on a crate's *normal* dependencies are checked on its transitive closure inside the
+//! workspace; third-party crates are not followed, because that needs the full resolve (every
+//! package's manifest on disk). None of the third-party crates the lower layers declare
+//! (serde, thiserror, nalgebra, rayon) depends on faer, so the closure inside the workspace is
+//! where faer could leak in.
+
+use serde_json::Value;
+use std::collections::{BTreeMap, BTreeSet};
+use std::process::Command;
+
+/// One workspace crate: its dependencies by kind (`normal`, `dev`, `build`).
+type Graph = BTreeMap<String, BTreeMap<&'static str, BTreeSet<String>>>;
+
+fn workspace() -> Graph {
+    let manifest = concat!(env!("CARGO_MANIFEST_DIR"), "/../../Cargo.toml");
+    let out = Command::new(env!("CARGO"))
+        .args([
+            "metadata",
+            "--format-version",
+            "1",
+            "--no-deps",
+            "--manifest-path",
+            manifest,
+        ])
+        .output()
+        .expect("cargo metadata runs");
+    assert!(
+        out.status.success(),
+        "cargo metadata failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let meta: Value = serde_json::from_slice(&out.stdout).expect("cargo metadata prints JSON");
+    let mut graph = Graph::new();
+    for package in meta["packages"].as_array().expect("a package list") {
+        let deps = graph.entry(package["name"].as_str().unwrap().to_string()).or_default();
+        for d in package["dependencies"].as_array().unwrap() {
+            let kind = match d["kind"].as_str() {
+                None => "normal",
+                Some("dev") => "dev",
+                Some("build") => "build",
+                Some(other) => panic!("unknown dependency kind {other}"),
+            };
+            deps.entry(kind)
+                .or_default()
+                .insert(d["name"].as_str().unwrap().to_string());
+        }
+    }
+    graph
+}
+
+fn direct<'g>(g: &'g Graph, krate: &str, kind: &str) -> impl Iterator<Item = &'g String> {
+    g.get(krate)
+        .unwrap_or_else(|| panic!("{krate} is not a workspace crate"))
+        .get(kind)
+        .into_iter()
+        .flatten()
+}
+
+/// Every crate `krate` links in a normal build: its normal and build dependencies, followed
+/// through the workspace.
+fn closure(g: &Graph, krate: &str) -> BTreeSet<String> {
+    let mut seen = BTreeSet::new();
+    let mut todo = vec![krate.to_string()];
+    while let Some(c) = todo.pop() {
+        if !g.contains_key(&c) {
+            continue; // third-party: not followed (module docs)
+        }
+        for d in direct(g, &c, "normal").chain(direct(g, &c, "build")) {
+            if seen.insert(d.clone()) {
+                todo.push(d.clone());
+            }
+        }
+    }
+    seen
+}
+
+fn wingrock(deps: &BTreeSet<String>) -> BTreeSet<&str> {
+    deps.iter()
+        .map(String::as_str)
+        .filter(|d| d.starts_with("wingrock-"))
+        .collect()
+}
+
+#[test]
+fn the_graph_is_the_workspace() {
+    let g = workspace();
+    for krate in [
+        "wingrock-model",
+        "wingrock-dynamics",
+        "wingrock-asymptotic",
+        "wingrock-solver",
+        "wingrock-aero",
+        "wingrock-sweep",
+        "wingrock-cli",
+    ] {
+        assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
+    }
+}
+
+#[test]
+fn no_crate_depends_on_the_cli() {
+    let g = workspace();
+    for (krate, kinds) in &g {
+        for (kind, deps) in kinds {
+            assert!(
+                krate == "wingrock-cli" || !deps.contains("wingrock-cli"),
+                "{krate} has a {kind} dependency on wingrock-cli: the CLI is the top layer"
+            );
+        }
+    }
+}
+
+#[test]
+fn the_solver_links_neither_the_lattice_nor_faer() {
+    let g = workspace();
+    let linked = closure(&g, "wingrock-solver");
+    for forbidden in ["wingrock-aero", "faer", "wingrock-sweep"] {
+        assert!(
+            !linked.contains(forbidden),
+            "wingrock-solver links {forbidden}: {linked:?}"
+        );
+    }
+    // The tests see aerodynamics through the user-data models of wingrock-model too, so that
+    // `cargo test -p wingrock-solver` does not build faer either.
+    for d in direct(&g, "wingrock-solver", "dev") {
+        assert!(
+            !closure(&g, d).contains("faer") && d != "faer" && d != "wingrock-aero",
+            "solver dev-dependency {d} links faer"
+        );
+    }
+}
+
+#[test]
+fn aero_builds_only_on_the_model_interface() {
+    let g = workspace();
+    let linked = closure(&g, "wingrock-aero");
+    assert_eq!(
+        wingrock(&linked),
+        BTreeSet::from(["wingrock-model"]),
+        "wingrock-aero links {linked:?}"
+    );
+}
+
+#[test]
+fn dynamics_and_the_model_interface_are_leaves() {
+    let g = workspace();
+    for krate in ["wingrock-dynamics", "wingrock-model"] {
+        let linked = closure(&g, krate);
+        assert!(wingrock(&linked).is_empty(), "{krate} links {linked:?}");
+    }
+    let model = closure(&g, "wingrock-model");
+    for heavy in ["faer", "nalgebra", "rayon"] {
+        assert!(!model.contains(heavy), "the interface crate links {heavy}");
+    }
+}
+
+#[test]
+fn asymptotic_builds_only_on_dynamics() {
+    let g = workspace();
+    let linked = closure(&g, "wingrock-asymptotic");
+    assert_eq!(
+        wingrock(&linked),
+        BTreeSet::from(["wingrock-dynamics"]),
+        "wingrock-asymptotic links {linked:?}"
+    );
+}
