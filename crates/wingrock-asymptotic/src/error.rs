@@ -1,6 +1,6 @@
 //! The one error type of `wingrock-asymptotic`.
 
-use crate::closed_form::BtRegime;
+use crate::regime::BtRegime;
 use thiserror::Error;
 use wingrock_dynamics::DynamicsError;
 

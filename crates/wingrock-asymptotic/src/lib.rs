@@ -22,6 +22,7 @@ pub mod averaging;
 pub mod closed_form;
 pub mod error;
 pub mod quadrature;
+pub mod regime;
 pub mod roll_loop;
 
 pub use averaging::{AveragedCycle, AveragedRates, averaged_rates, limit_cycles, offset_equilibrium};

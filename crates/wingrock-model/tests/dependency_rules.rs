@@ -168,3 +168,76 @@ fn asymptotic_builds_only_on_dynamics() {
         "wingrock-asymptotic links {linked:?}"
     );
 }
+
+/// The top-level modules of every library crate form no import cycle (a cycle means two
+/// modules are really one, or a shared type belongs in a leaf module of its own).
+///
+/// An edge is any `crate::m` path outside a comment in module file `m.rs`, including grouped
+/// `use crate::{a, b}` imports; `lib.rs` and `main.rs` (the crate roots) are not nodes.
+#[test]
+fn no_module_imports_itself_back() {
+    let crates = concat!(env!("CARGO_MANIFEST_DIR"), "/..");
+    for entry in std::fs::read_dir(crates).unwrap() {
+        let src = entry.unwrap().path().join("src");
+        if !src.is_dir() {
+            continue;
+        }
+        let files: BTreeMap<String, String> = std::fs::read_dir(&src)
+            .unwrap()
+            .filter_map(|f| {
+                let path = f.unwrap().path();
+                let name = path.file_stem()?.to_str()?.to_string();
+                let is_module = path.extension()? == "rs" && name != "lib" && name != "main";
+                is_module.then(|| (name, std::fs::read_to_string(&path).unwrap()))
+            })
+            .collect();
+        let edges: BTreeMap<&str, BTreeSet<&str>> = files
+            .iter()
+            .map(|(m, text)| (m.as_str(), crate_refs(text).into_iter().filter(move |r| r != m)))
+            .map(|(m, refs)| {
+                let known = refs.filter_map(|r| files.get_key_value(&r).map(|(k, _)| k.as_str()));
+                (m, known.collect())
+            })
+            .collect();
+        for start in edges.keys() {
+            // Depth-first from each module: reaching it again is a cycle.
+            let mut stack = vec![(*start, vec![*start])];
+            let mut seen = BTreeSet::new();
+            while let Some((m, path)) = stack.pop() {
+                for &next in &edges[m] {
+                    assert!(
+                        next != *start,
+                        "module cycle in {}: {}",
+                        src.display(),
+                        [path.clone(), vec![next]].concat().join(" -> ")
+                    );
+                    if seen.insert(next) {
+                        stack.push((next, [path.clone(), vec![next]].concat()));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The module names after `crate::` in the code (not the comments) of one file.
+fn crate_refs(text: &str) -> BTreeSet<String> {
+    let mut refs = BTreeSet::new();
+    for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+        for (i, _) in line.match_indices("crate::") {
+            let rest = &line[i + "crate::".len()..];
+            let group = rest.strip_prefix('{').map(|g| g.split('}').next().unwrap_or(g));
+            for item in group.map_or_else(|| vec![rest], |g| g.split(',').collect()) {
+                let name: String = item
+                    .trim()
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                if !name.is_empty() {
+                    refs.insert(name);
+                }
+            }
+        }
+    }
+    refs
+}

@@ -26,6 +26,7 @@
 
 pub mod error;
 pub mod harmonic_balance;
+pub mod method;
 pub mod onset;
 pub mod onset_alpha;
 pub mod outcome;
@@ -36,6 +37,7 @@ pub mod predict;
 
 pub use error::SolverError;
 pub use harmonic_balance::{HarmonicBalance, HarmonicBalanceOptions, ModePoint};
+pub use method::{Dof, Method};
 pub use onset::{lateral_matrix, linear_stability_3dof, linear_stability_roll};
 pub use onset_alpha::{Criticality, OnsetAlpha, OnsetCriterion, OnsetOptions, OnsetReport, OnsetSample, onset_alpha};
 pub use outcome::{LimitCycle, LinearStability, NoLimitCycleReason, Outcome, Prediction};
@@ -43,7 +45,7 @@ pub use outer_iteration::{
     BetaUpdate, OuterIteration, OuterIterationOptions, OuterOutcome, OuterStep, outer_iteration,
 };
 pub use paper3dof::{CubicInOmega, PaperSolution, cubic_solutions, fixed_point};
-pub use predict::{AMPLITUDE_MAX, Dof, Method, PredictOptions, predict};
+pub use predict::{AMPLITUDE_MAX, PredictOptions, predict};
 
 /// `x > bound`, false when either is NaN: "not `exceeds`" then means "fails the condition",
 /// which is how every admissibility test here must treat a NaN.

@@ -28,8 +28,8 @@
 //! given flight condition held fixed (level flight: θ = α). Radians inside.
 
 use crate::error::SolverError;
+use crate::method::Dof;
 use crate::onset::lateral_eigenvalues;
-use crate::predict::Dof;
 use serde::Serialize;
 use std::f64::consts::PI;
 use wingrock_dynamics::{

@@ -6,7 +6,7 @@
 //! $\varphi = A\cos\omega t$, $\psi = A\,\mathrm{Re}(s\,e^{i\omega t})$ (spec §2.5); a positive
 //! phase means the variable *leads* φ.
 
-use crate::predict::{Dof, Method};
+use crate::method::{Dof, Method};
 use serde::Serialize;
 use std::fmt;
 

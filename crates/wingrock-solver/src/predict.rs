@@ -5,30 +5,11 @@ use crate::harmonic_balance::{C64, HarmonicBalance, HarmonicBalanceOptions, Mode
 use crate::onset::{linear_stability_3dof, linear_stability_roll};
 use crate::outcome::{LimitCycle, LinearStability, NoLimitCycleReason, Outcome, Prediction};
 use crate::paper3dof;
-use serde::{Deserialize, Serialize};
+// Re-exported so that `wingrock_solver::predict::{Dof, Method}` keep working.
+pub use crate::method::{Dof, Method};
 use std::f64::consts::FRAC_PI_2;
 use wingrock_asymptotic::{AsymptoticError, CycleStability, averaging, closed_form};
 use wingrock_dynamics::{BarredDerivatives, Case, Eq5Roll, Kinematics};
-
-/// The 3-DOF solution method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Method {
-    /// The paper's Eqs. 19–22, every admissible root of the exact cubic in Ω (spec §2.4).
-    Paper,
-    /// The consistent first-harmonic balance HB1 (spec §2.5).
-    HarmonicBalance,
-}
-
-/// Degrees of freedom of the model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Dof {
-    /// Free-to-roll, Eq. 5.
-    One,
-    /// Sideslip, roll and yaw, Eqs. 12–14.
-    Three,
-}
 
 /// What to predict and how.
 #[derive(Debug, Clone, Copy, PartialEq)]
