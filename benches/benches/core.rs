@@ -13,7 +13,7 @@ use wingrock_solver::{
     predict,
 };
 
-/// The spec §4.1 80-deg delta free-to-roll case (fixtures/delta80_derivatives.toml).
+/// The docs/theory.md §4.1 80-deg delta free-to-roll case (fixtures/delta80_derivatives.toml).
 fn delta80() -> Case {
     Case {
         flight: FlightCondition {

@@ -22,7 +22,7 @@
 //!
 //! Body axes, radians, $\bar p = pb/2V$, $\bar r = rb/2V$ (body-axis rates), $C_l$ right wing
 //! down. The coefficients are totals, so damping derivatives taken from them by
-//! [`crate::average_conditions`] are secant slopes (spec FLAG N2).
+//! [`crate::average_conditions`] are secant slopes (docs/theory.md §1.1).
 
 use crate::breakdown::{BreakdownCorrelation, SideConditions, side_conditions};
 use crate::error::AeroError;

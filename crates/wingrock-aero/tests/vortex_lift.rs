@@ -162,7 +162,7 @@ fn breakdown_reduces_lift_above_the_trailing_edge_angle() {
     assert!(lift(o, 45.0) < lift(&off, 45.0) - 0.05);
 }
 
-/// The spec §3 recipe runs on the nonlinear oracle in both readings; the two share C_lβ and
+/// The docs/theory.md §3 recipe runs on the nonlinear oracle in both readings; the two share C_lβ and
 /// C_lpp (they differ only in C_lp0, C_lpβ), and every number is finite.
 #[test]
 fn the_recipe_runs_on_the_vortex_lattice_oracle() {

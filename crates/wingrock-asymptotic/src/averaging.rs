@@ -1,5 +1,5 @@
 //! General first-order averaging of a 1-DOF roll model $\ddot\varphi = F(\varphi,\dot\varphi)$
-//! (spec §2.1), by piecewise Gauss–Legendre quadrature.
+//! (docs/theory.md §2.1), by piecewise Gauss–Legendre quadrature.
 //!
 //! The motion is written $\varphi = m + a\cos\theta$, $\dot\varphi = -a\omega\sin\theta$ with a
 //! slowly varying amplitude $a$. For every $a$ the cycle centre $m(a)$ and the equivalent
@@ -9,7 +9,7 @@
 //!   \omega^2 = -\frac1{\pi a}\int_0^{2\pi}F\cos\theta\,d\theta,$$
 //!
 //! with $F = F(m + a\cos\theta, -a\omega\sin\theta)$ (the second is the implicit fixed point of
-//! spec §2.1; the first is the mean balance, which makes $m$ the centre of the cycle). The
+//! docs/theory.md §2.1; the first is the mean balance, which makes $m$ the centre of the cycle). The
 //! amplitude then obeys
 //!
 //! $$\dot a = -\frac1{2\pi\omega}\int_0^{2\pi}F\sin\theta\,d\theta.$$
@@ -19,7 +19,7 @@
 //! $\varphi_{eq} = -L_0/(sL_\beta)$ (the damping terms are odd in $\theta$ and average out), so
 //! $m = \varphi_{eq}$; with a nonlinear restoring moment (exact kinematics, a cubic with an
 //! offset) $m$ drifts from $\varphi_{eq}$ with the amplitude, as the simulated mean does.
-//! Without an offset the two balances reduce to spec §2.1's $\Omega + \Omega_1(a)$ form.
+//! Without an offset the two balances reduce to docs/theory.md §2.1's $\Omega + \Omega_1(a)$ form.
 //!
 //! The integrands are kinked where $\dot\varphi = 0$ ($\theta = 0, \pi$) and where
 //! $\varphi = 0$ ($\theta = \pm\arccos(-m/a)$, or $\pm\pi/2$ without offset); every integral is
@@ -28,7 +28,7 @@
 //!
 //! **Accuracy.** When the restoring moment is linear in $\varphi$ (Eq. 5 with the paper's
 //! kinematics, with or without offset) the error against the exact cycle is $O(\epsilon^2)$,
-//! $\epsilon = L_{p0}/\Omega$ (spec §4.1). A nonlinear restoring moment (exact kinematics,
+//! $\epsilon = L_{p0}/\Omega$ (docs/theory.md §4.1). A nonlinear restoring moment (exact kinematics,
 //! $\varphi^3$) distorts the true orbit by a third harmonic of relative size
 //! $\delta \approx \gamma A^2/32$ for $\beta \approx s\varphi(1 - \gamma\varphi^2)$, which the
 //! one-harmonic ansatz ignores: the amplitude error is then first order in $\delta$ (measured
@@ -47,7 +47,7 @@ use serde::Serialize;
 use std::f64::consts::{PI, TAU};
 use wingrock_dynamics::eom::RollModel;
 
-/// The smallest amplitude searched for limit cycles, rad (spec §2.1: from 1e-6). A cycle
+/// The smallest amplitude searched for limit cycles, rad (docs/theory.md §2.1: from 1e-6). A cycle
 /// smaller than this is reported as none.
 pub const MIN_AMPLITUDE: f64 = 1e-6;
 
@@ -120,7 +120,7 @@ fn accel<M: RollModel>(model: &M, phi: f64, phi_dot: f64) -> Result<f64, Asympto
 }
 
 /// The static roll equilibrium nearest to $\varphi = 0$: the root of $F(\varphi_{eq}, 0) = 0$,
-/// rad. For Eq. 5, $\varphi_{eq} = -L_0/(sL_\beta)$ (spec §2.2).
+/// rad. For Eq. 5, $\varphi_{eq} = -L_0/(sL_\beta)$ (docs/theory.md §2.2).
 ///
 /// $F(0,0) = 0$ returns exactly 0. Otherwise both directions are searched on a doubling bracket
 /// from 1e-3 rad out to ±π and the first sign change is refined by Brent's method (to a few ulp).
@@ -283,7 +283,7 @@ fn start_balance<M: RollModel>(model: &M) -> Result<(f64, Balance), AsymptoticEr
 }
 
 /// The first-order averaged rates of `model` at amplitude `a` (rad, in $(0, \pi]$): $\dot a$,
-/// $\omega(a)$ and the cycle centre $m(a)$ (spec §2.1; see the [module docs](self)).
+/// $\omega(a)$ and the cycle centre $m(a)$ (docs/theory.md §2.1; see the [module docs](self)).
 ///
 /// Errors: no equilibrium, non-positive stiffness, a non-finite model value, or a balance that
 /// did not converge.
@@ -300,7 +300,7 @@ pub fn averaged_rates<M: RollModel>(model: &M, a: f64) -> Result<AveragedRates, 
 }
 
 /// Every limit cycle of `model` with amplitude in $(0, a_{max}]$ by first-order averaging
-/// (spec §2.1), sorted by amplitude; empty if there is none.
+/// (docs/theory.md §2.1), sorted by amplitude; empty if there is none.
 ///
 /// Covers any [`RollModel`]: Eq. 5 with $L_0 \ne 0$ (offset equilibrium) or the exact
 /// kinematics, and the polynomial models (an amplitude-dependent frequency from $\varphi^3$ or

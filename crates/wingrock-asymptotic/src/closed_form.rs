@@ -1,11 +1,11 @@
-//! The closed-form first-order theory of the 1-DOF model, Eqs. 7–9 (spec §1.2, §2.2, §5.7).
+//! The closed-form first-order theory of the 1-DOF model, Eqs. 7–9 (docs/theory.md §1.2, §2.2, §5.7).
 //!
 //! For Eq. 5 with $L_0 = 0$ and the paper's kinematics $\beta = s\varphi$, $s = \sin\alpha_s$,
 //!
 //! $$\ddot\varphi = sL_\beta\varphi + (L_{p0} + sL_{p\beta}|\varphi| + L_{pp}|\dot\varphi|)\dot\varphi,$$
 //!
 //! first-order averaging of $\varphi = a\cos\theta$, $\dot\varphi = -a\Omega\sin\theta$ gives
-//! the amplitude equation (spec §2.2)
+//! the amplitude equation (docs/theory.md §2.2)
 //!
 //! $$\dot a = F(a) = \frac a2\Big[L_{p0} + \frac{4a}{3\pi}D\Big], \qquad
 //!   D = sL_{p\beta} + 2\Omega L_{pp},$$
@@ -27,7 +27,7 @@ use wingrock_dynamics::eom::{Eq5Roll, Kinematics};
 const THREE_PI_OVER_FOUR: f64 = 0.75 * PI;
 
 /// Stability of a limit cycle from the slope of the amplitude equation:
-/// stable iff $F'(A) < 0$ (spec §2.1).
+/// stable iff $F'(A) < 0$ (docs/theory.md §2.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CycleStability {
@@ -50,7 +50,7 @@ impl CycleStability {
     }
 }
 
-/// The first-order limit cycle of Eq. 5 (Eqs. 7–9, spec §2.2).
+/// The first-order limit cycle of Eq. 5 (Eqs. 7–9, docs/theory.md §2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BtLimitCycle {
     /// Roll amplitude $A$ (first harmonic), rad (Eq. 9).
@@ -64,11 +64,11 @@ pub struct BtLimitCycle {
     /// $F'(A) = -L_{p0}/2$, s⁻¹: the amplitude transient near $A$ goes as $e^{F'(A)t}$.
     pub growth_rate: f64,
     /// The small parameter $\epsilon = L_{p0}/\Omega$ (signed; $|\epsilon|$ sets the accuracy,
-    /// spec §4.1: relative error $\approx 0.03\epsilon^2$).
+    /// docs/theory.md §4.1: relative error $\approx 0.03\epsilon^2$).
     pub epsilon: f64,
 }
 
-/// The first-order amplitude-dependent sensitivities of Eq. 9 (spec §5.7), rad per unit of each
+/// The first-order amplitude-dependent sensitivities of Eq. 9 (docs/theory.md §5.7), rad per unit of each
 /// nondimensional derivative ($C_{l_{p0}}$, $C_{l_{pp}}$ per unit $\bar p$; $C_{l_{p\beta}}$,
 /// $C_{l_\beta}$ per rad).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -149,7 +149,7 @@ pub fn nonlinear_damping(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     Ok(model.sin_alpha * model.l_pbeta + 2.0 * om * model.l_pp)
 }
 
-/// The first-order amplitude rate of Eq. 5 with $L_0 = 0$ (spec §2.2), rad/s:
+/// The first-order amplitude rate of Eq. 5 with $L_0 = 0$ (docs/theory.md §2.2), rad/s:
 ///
 /// $$\dot a = F(a) = \frac a2\Big[L_{p0} + \frac{4a}{3\pi}(sL_{p\beta} + 2\Omega L_{pp})\Big]$$
 ///
@@ -167,7 +167,7 @@ pub fn amplitude_rate(model: &Eq5Roll, a: f64) -> Result<f64, AsymptoticError> {
     Ok(0.5 * a * (model.l_p0 + 4.0 * a / (3.0 * PI) * d))
 }
 
-/// The spec §2.2 case of `model` from the signs of $L_{p0}$ and $D$.
+/// The docs/theory.md §2.2 case of `model` from the signs of $L_{p0}$ and $D$.
 ///
 /// Errors: [`AsymptoticError::OmegaSquaredNotPositive`] (no oscillation at all).
 pub fn regime(model: &Eq5Roll) -> Result<BtRegime, AsymptoticError> {
@@ -220,7 +220,7 @@ fn nondimensional(case: &Case) -> Result<(f64, f64, f64, f64), AsymptoticError> 
     Ok((om, s, reduced, s * d.cl_pbeta + reduced * d.cl_pp))
 }
 
-/// Eq. 9 (nondimensional form, spec FLAG 9: correct as printed): the limit-cycle amplitude of
+/// Eq. 9 (nondimensional form, docs/theory.md §1.2: correct as printed): the limit-cycle amplitude of
 /// the 1-DOF model of `case`, rad,
 ///
 /// $$A = -\frac{3\pi}{4}\,\frac{C_{l_{p0}}}{sC_{l_{p\beta}} + (\Omega b/V)C_{l_{pp}}},$$
@@ -246,13 +246,13 @@ pub fn amplitude_from_case(case: &Case) -> Result<f64, AsymptoticError> {
     }
 }
 
-/// $K = \bar qSb^2/(2I_{xx}V)$, s⁻¹: $L_{p0} = KC_{l_{p0}}$ and $D = KD_c$ (spec FLAG 9).
+/// $K = \bar qSb^2/(2I_{xx}V)$, s⁻¹: $L_{p0} = KC_{l_{p0}}$ and $D = KD_c$ (docs/theory.md §1.2).
 fn roll_damping_factor(case: &Case) -> f64 {
     let b = case.reference.span;
     case.flight.dynamic_pressure() * case.reference.area * b * b / (2.0 * case.mass.ixx * case.flight.speed)
 }
 
-/// Eqs. 7–9 and the spec §2.2 table: the first-order limit cycle of Eq. 5.
+/// Eqs. 7–9 and the docs/theory.md §2.2 table: the first-order limit cycle of Eq. 5.
 ///
 /// $$\Omega = \sqrt{-sL_\beta},\quad P = \frac{2\pi}{\Omega},\quad
 ///   A = -\frac{3\pi}{4}\frac{L_{p0}}{sL_{p\beta} + 2\Omega L_{pp}},\quad

@@ -40,7 +40,7 @@ pub enum AsymptoticError {
     },
 
     /// Eq. 9: $A = -(3\pi/4)L_{p0}/D$ is not a finite positive amplitude because $L_{p0}$ and
-    /// $D = sL_{p\beta} + 2\Omega L_{pp}$ have the same sign (or one vanishes): spec §2.2.
+    /// $D = sL_{p\beta} + 2\Omega L_{pp}$ have the same sign (or one vanishes): docs/theory.md §2.2.
     #[error(
         "A = {amplitude} rad is not a finite amplitude > 0 (Eq. 9 with L_p0 = {l_p0} 1/s, \
          D = s L_pbeta + 2 Omega L_pp = {d} 1/s): {regime}"
@@ -53,11 +53,11 @@ pub enum AsymptoticError {
         l_p0: f64,
         /// $D = sL_{p\beta} + 2\Omega L_{pp}$, s⁻¹ (the nonlinear damping per unit amplitude).
         d: f64,
-        /// The case of the spec §2.2 table: divergence, decay or neutral.
+        /// The case of the docs/theory.md §2.2 table: divergence, decay or neutral.
         regime: BtRegime,
     },
 
-    /// The closed form (Eqs. 7–9) assumes the symmetric model $L_0 = 0$ (spec §2.2).
+    /// The closed form (Eqs. 7–9) assumes the symmetric model $L_0 = 0$ (docs/theory.md §2.2).
     #[error(
         "L_0 = {l0} rad/s^2 != 0: the closed form (Eqs. 7-9) holds only for L_0 = 0 (Cl_0 = 0); \
          use averaging::limit_cycles for an offset equilibrium"

@@ -1,4 +1,4 @@
-//! 16-node Gauss–Legendre quadrature and the piecewise cycle integrals of spec §2.1.
+//! 16-node Gauss–Legendre quadrature and the piecewise cycle integrals of docs/theory.md §2.1.
 //!
 //! The averaged integrands of the wing-rock models contain $|\varphi|$ and $|\dot\varphi|$,
 //! whose kinks sit at known angles of the cycle ($\theta = k\pi/2$, and where

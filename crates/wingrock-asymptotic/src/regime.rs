@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-/// The four cases of the spec §2.2 table, from the signs of $L_{p0}$ (small amplitudes) and
+/// The four cases of the docs/theory.md §2.2 table, from the signs of $L_{p0}$ (small amplitudes) and
 /// $D = sL_{p\beta} + 2\Omega L_{pp}$ (large amplitudes), plus the degenerate undamped case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
@@ -23,7 +23,7 @@ pub enum BtRegime {
 }
 
 impl BtRegime {
-    /// The case of the spec §2.2 table for the linear damping $L_{p0}$ and the nonlinear
+    /// The case of the docs/theory.md §2.2 table for the linear damping $L_{p0}$ and the nonlinear
     /// damping $D$ (any common positive scaling, e.g. $C_{l_{p0}}$ and $D_c$, gives the same).
     pub fn from_damping(l_p0: f64, d: f64) -> Self {
         if l_p0 > 0.0 && d < 0.0 {

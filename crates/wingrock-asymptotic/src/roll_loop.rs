@@ -1,5 +1,5 @@
 //! The rolling-moment hysteresis loop $C_l(\varphi)$ over one cycle (paper Figs. 3–4,
-//! spec §5.8) and its net work.
+//! docs/theory.md §5.8) and its net work.
 //!
 //! Along the first-order cycle $\varphi = A\cos\theta$, $\dot\varphi = -A\Omega\sin\theta$
 //! (with $\beta = \varphi\sin\alpha_s$, $\bar p = \dot\varphi b/2V$) the rolling moment of
@@ -14,7 +14,7 @@
 //!     = \frac{2\pi\Omega I_{xx}}{\bar qSb}\,A\,\dot a(A),$$
 //!
 //! is positive when the aerodynamics feed the motion and vanishes exactly at the limit-cycle
-//! amplitude of Eq. 9 (spec §2.1 energy form). $C_{l_0}$ would add $\oint C_{l_0}\,d\varphi = 0$.
+//! amplitude of Eq. 9 (docs/theory.md §2.1 energy form). $C_{l_0}$ would add $\oint C_{l_0}\,d\varphi = 0$.
 
 use crate::closed_form::check_case;
 use crate::error::{AsymptoticError, positive};
@@ -87,7 +87,7 @@ fn check_cycle(amplitude: f64, omega: f64) -> Result<(), AsymptoticError> {
 }
 
 /// The net work $\oint C_l\,d\varphi = -A\int_0^{2\pi}C_l(\theta)\sin\theta\,d\theta$ of the
-/// cycle $\varphi = A\cos\theta$, $\dot\varphi = -A\Omega\sin\theta$ (spec §5.8), by 16-node
+/// cycle $\varphi = A\cos\theta$, $\dot\varphi = -A\Omega\sin\theta$ (docs/theory.md §5.8), by 16-node
 /// Gauss–Legendre quadrature on the quarters (where the $|\cdot|$ kinks are), which is exact to
 /// rounding for this integrand. `amplitude` in rad, `omega` in rad/s.
 pub fn net_roll_work(case: &Case, amplitude: f64, omega: f64) -> Result<f64, AsymptoticError> {
@@ -104,7 +104,7 @@ fn net_work(cl: &RollMomentCoefficient, a: f64, omega: f64) -> Result<f64, Asymp
     Ok(w)
 }
 
-/// The $C_l$–$\varphi$ loop of Figs. 3–4 (spec §5.8) along $\varphi = A\cos\theta$,
+/// The $C_l$–$\varphi$ loop of Figs. 3–4 (docs/theory.md §5.8) along $\varphi = A\cos\theta$,
 /// $\dot\varphi = -A\Omega\sin\theta$, sampled at $\theta_k = 2\pi k/(n-1)$, $k = 0..n-1$
 /// (`n_points` ≥ 3; the last point repeats the first), with the net work of
 /// [`net_roll_work`]. `amplitude` in rad, `omega` in rad/s.
@@ -154,7 +154,7 @@ fn mid_level(phi: &[f64]) -> f64 {
 }
 
 /// The $C_l$–$\varphi$ loop of the **last full cycle** of a sampled history (e.g. a simulated
-/// limit cycle; spec §5.8: "also offer the loop from the simulated limit cycle").
+/// limit cycle; docs/theory.md §5.8: "also offer the loop from the simulated limit cycle").
 ///
 /// `phi` (rad) and `cl` are samples in time order, of equal length ≥ 3. The cycle runs between
 /// the last two upward crossings of the mid-level $(\max\varphi + \min\varphi)/2$ of that cycle

@@ -1,4 +1,4 @@
-//! Quadrature averaging (spec §2.1) against the closed form (Eq. 5, L_0 = 0), against analytic
+//! Quadrature averaging (docs/theory.md §2.1) against the closed form (Eq. 5, L_0 = 0), against analytic
 //! averages (Eq. 5 with an offset, the polynomial models with amplitude-dependent frequency and
 //! two cycles), the mirror symmetries, and its error reporting.
 
@@ -45,13 +45,13 @@ fn eq5(cl0: f64, cl_p0: f64, cl_pbeta: f64, cl_pp: f64) -> Eq5Roll {
 /// polynomial), Brent stops at 4 ulp, and the rounding noise δ of ȧ/a moves the root by
 /// δ/|d(ȧ/a)/da| = δ/(|L_p0|/(2A)); with δ ≈ 1e-16 (|L_p0| + |sL_pβ|A + |2ΩL_pp|A) that is
 /// ≈ 1e-15 A (1 + (|sL_pβ| + |2ΩL_pp|)/|D|). So the expected error is ~1e-15 rad; 1e-9 rad is
-/// the spec's verified bound and leaves room for a cancellation ratio (|sL_pβ| + |2ΩL_pp|)/|D|
+/// the verified bound of docs/theory.md §2.1 and leaves room for a cancellation ratio (|sL_pβ| + |2ΩL_pp|)/|D|
 /// up to ~1e5 in other derivative sets. The measured errors are printed.
 #[test]
 fn closed_form_equals_quadrature() {
     let sets = [
-        (0.05, -0.3, -1.0), // spec §4.1, stable
-        (-0.02, 0.3, 0.0),  // spec §4.1 threshold, unstable
+        (0.05, -0.3, -1.0), // docs/theory.md §4.1, stable
+        (-0.02, 0.3, 0.0),  // docs/theory.md §4.1 threshold, unstable
         (0.05, -0.3, 0.0),  // pure |β|
         (0.05, 0.0, -4.0),  // pure |p|
         (-0.01, 0.1, 0.5),  // unstable, mixed
@@ -107,7 +107,7 @@ fn j_offset(c: f64) -> f64 {
     4.0 * i + c * PI
 }
 
-/// Eq. 5 with C_l0 ≠ 0 (spec §2.2 last bullet): φ_eq = −L_0/(sL_β), and with x = φ − φ_eq,
+/// Eq. 5 with C_l0 ≠ 0 (docs/theory.md §2.2 last bullet): φ_eq = −L_0/(sL_β), and with x = φ − φ_eq,
 /// |φ| = a|cos θ − c|, c = −φ_eq/a, so ȧ/a = L_p0/2 + sL_pβ a J(c)/(2π) + (4/3π)L_pp Ω a.
 /// The quadrature root must equal the root of this analytic average; both are rounding-limited
 /// (the J integrand is split at θ*, where the kink is), so 1e-12 relative.
@@ -196,7 +196,7 @@ fn polynomial_ratio(p: &PolynomialRoll, a: f64) -> (f64, f64) {
 
 /// Two limit cycles (inner unstable, outer stable) of a polynomial model with a hardening cubic
 /// and φφ̇² stiffness, so ω depends on a and enters ȧ through the |φ̇|φ̇ term (the implicit
-/// fixed point of spec §2.1). Both roots against the analytic average, 1e-11 relative (the ω
+/// fixed point of docs/theory.md §2.1). Both roots against the analytic average, 1e-11 relative (the ω
 /// balance is solved to 1e-12 relative and enters A with a factor ≤ 1).
 #[test]
 fn polynomial_two_cycles_with_amplitude_dependent_frequency() {
@@ -308,7 +308,7 @@ fn averaging_errors() {
             .unwrap()
             .is_empty()
     );
-    // And the spec case's cycle is reported within (0, a_max] only.
+    // And the reference case's cycle is reported within (0, a_max] only.
     let bt = limit_cycle(&m).unwrap();
     assert!(limit_cycles(&m, 0.9 * bt.amplitude).unwrap().is_empty());
 }

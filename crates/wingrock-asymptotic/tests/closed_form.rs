@@ -1,4 +1,4 @@
-//! Eqs. 7–9 and the spec §2.2 table: the printed numbers of spec §4.1, the two forms of Eq. 9,
+//! Eqs. 7–9 and the docs/theory.md §2.2 table: the printed numbers of docs/theory.md §4.1, the two forms of Eq. 9,
 //! the exact threshold amplitude, the four sign cases, the errors and the §5.7 sensitivities.
 
 use crate::common::{delta80, delta80_with, rel};
@@ -36,7 +36,7 @@ fn spec_4_1_printed_values() {
     assert_eq!(regime(&m).unwrap(), BtRegime::SupercriticalWingRock);
 }
 
-/// Spec FLAG 9: the dimensional and nondimensional forms of Eq. 9 differ only by the positive
+/// Spec docs/theory.md §1.2: the dimensional and nondimensional forms of Eq. 9 differ only by the positive
 /// factor q̄Sb²/(2I_xxV), which cancels; they agree to rounding. Each side is a handful of
 /// products and one square root (≤ ~10 roundings), so 1e-14 relative (≈ 45 ulp) is a bound.
 #[test]
@@ -260,7 +260,7 @@ fn sensitivities_match_finite_differences() {
                 "{name}: analytic {analytic}, FD {f1}, tol {tol}"
             );
         }
-        // The spec §5.7 identity ∂A/∂C_lp0 = A/C_lp0 (A is linear in C_lp0).
+        // The docs/theory.md §5.7 identity ∂A/∂C_lp0 = A/C_lp0 (A is linear in C_lp0).
         assert!(rel(sens.d_cl_p0 * d.cl_p0, sens.amplitude) < 1e-15);
     }
 }

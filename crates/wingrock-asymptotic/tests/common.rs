@@ -1,9 +1,9 @@
-//! Shared fixtures: the 80° delta free-to-roll model of spec §4.1.
+//! Shared fixtures: the 80° delta free-to-roll model of docs/theory.md §4.1.
 
 use std::f64::consts::PI;
 use wingrock_dynamics::{Case, Derivatives, FlightCondition, MassProperties, ReferenceGeometry};
 
-/// The spec §4.1 case: c_r = 1 ft, b = 2 c_r tan 10°, S = c_r b/2, I_xx = 2.7e-4 slug ft²,
+/// The docs/theory.md §4.1 case: c_r = 1 ft, b = 2 c_r tan 10°, S = c_r b/2, I_xx = 2.7e-4 slug ft²,
 /// V = 50 ft/s, ρ = 0.002377 slug/ft³, α_s = 30°, (C_lβ, C_lp0, C_lpβ, C_lpp) =
 /// (−0.10, +0.05, −0.30, −1.0). The exact geometry (not the rounded S = 0.1763, b = 0.3527 of
 /// the table) is what reproduces the printed A = 0.61598 rad.

@@ -1,4 +1,4 @@
-//! Integration tests of `wingrock-asymptotic`: the closed form (Eqs. 7–9) against the spec's
+//! Integration tests of `wingrock-asymptotic`: the closed form (Eqs. 7–9) against the reference values of docs/theory.md §4.1, the
 //! numbers, the quadrature averaging against the closed form and analytic averages, the roll
 //! loop's net work, the first-order theory against the time domain (simulation and shooting),
 //! and property tests over random derivative sets.

@@ -1,5 +1,5 @@
 //! Property tests over random derivative sets: the closed form's existence conditions and
-//! error reasons (spec §2.2), its agreement with averaging, the mirror symmetries, and a
+//! error reasons (docs/theory.md §2.2), its agreement with averaging, the mirror symmetries, and a
 //! bounded time-domain confirmation (shooting).
 
 use crate::averaging::Mirror;
@@ -13,7 +13,7 @@ use wingrock_asymptotic::error::AsymptoticError;
 use wingrock_dynamics::shooting::periodic_orbit_roll;
 use wingrock_dynamics::{Case, Eq5Roll, Kinematics};
 
-/// A case of the spec §4.1 model at angle of attack `alpha_deg` with the given roll derivatives.
+/// A case of the docs/theory.md §4.1 model at angle of attack `alpha_deg` with the given roll derivatives.
 fn case(alpha_deg: f64, cl0: f64, cl_beta: f64, cl_p0: f64, cl_pbeta: f64, cl_pp: f64) -> Case {
     let mut c = delta80_with(cl0, cl_beta, cl_p0, cl_pbeta, cl_pp);
     c.flight.alpha_s = alpha_deg.to_radians();
@@ -135,7 +135,7 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 8, ..ProptestConfig::default() })]
 
     /// Random admissible sets confirmed in the time domain: the exact (shooting) limit cycle has
-    /// the closed-form amplitude and period within the spec §4.1 tolerance of its ε.
+    /// the closed-form amplitude and period within the docs/theory.md §4.1 tolerance of its ε.
     #[test]
     fn time_domain_confirms_amplitude(
         alpha in 15.0..45.0_f64,

@@ -1,4 +1,4 @@
-//! The C_l–φ loop (Figs. 3–4, spec §5.8): zero net work at the Eq. 9 amplitude, its sign
+//! The C_l–φ loop (Figs. 3–4, docs/theory.md §5.8): zero net work at the Eq. 9 amplitude, its sign
 //! below and above, the energy identity with ȧ, the loop's point symmetry, and the loop of a
 //! sampled history.
 
@@ -23,7 +23,7 @@ fn lobe_work(case: &Case, a: f64, omega: f64) -> f64 {
     0.5 * feeding
 }
 
-/// ∮ C_l dφ = 0 at the Eq. 9 amplitude (spec §5.8), to 1e-12 of one lobe's work: the
+/// ∮ C_l dφ = 0 at the Eq. 9 amplitude (docs/theory.md §5.8), to 1e-12 of one lobe's work: the
 /// quadrature is exact to rounding (≈ 1e-16 of the lobe work per term); positive below and
 /// negative above for the stable cycle, the reverse for the unstable one.
 #[test]
@@ -52,7 +52,7 @@ fn net_work_vanishes_at_bt_amplitude() {
     }
 }
 
-/// The energy form of spec §2.1: ∮ C_l dφ = (2πΩ I_xx/(q̄Sb)) A ȧ(A) at any amplitude; both
+/// The energy form of docs/theory.md §2.1: ∮ C_l dφ = (2πΩ I_xx/(q̄Sb)) A ȧ(A) at any amplitude; both
 /// sides are rounding-exact, 1e-12 relative.
 #[test]
 fn net_work_is_the_amplitude_rate() {

@@ -1,8 +1,8 @@
-//! The first-order theory against the time domain (spec §4.1): the closed form and the
+//! The first-order theory against the time domain (docs/theory.md §4.1): the closed form and the
 //! averaging against simulated (`simulate_roll`) and exact (`periodic_orbit_roll`) limit
 //! cycles of Eq. 5.
 //!
-//! Tolerances are the spec §4.1 table "what a 1-DOF test can honestly assert": relative error
+//! Tolerances are the docs/theory.md §4.1 table "what a 1-DOF test can honestly assert": relative error
 //! in amplitude and period 0.05% for |ε| ≤ 0.1, 0.3% for |ε| ≤ 0.3, 3% for |ε| ≤ 1, where
 //! ε = L_p0/Ω. They come from the measured O(ε²) error of first-order averaging
 //! (≈ 0.03ε² for pure |p| damping, the worst case).
@@ -15,7 +15,7 @@ use wingrock_dynamics::shooting::periodic_orbit_roll;
 use wingrock_dynamics::simulate::{SimOptions, Verdict, simulate_roll};
 use wingrock_dynamics::{Eq5Roll, Kinematics};
 
-/// The spec §4.1 tolerance for a given |ε|.
+/// The docs/theory.md §4.1 tolerance for a given |ε|.
 pub fn tolerance(epsilon: f64) -> f64 {
     let e = epsilon.abs();
     if e <= 0.1 {
@@ -29,8 +29,8 @@ pub fn tolerance(epsilon: f64) -> f64 {
     }
 }
 
-/// The three damping mixes of the spec §4.1 sweep, all with the spec case's A = 0.61598 rad:
-/// mixed (the spec set), pure |β| (C_lpp = 0, C_lpβ carrying all of D) and pure |p|
+/// The three damping mixes of the docs/theory.md §4.1 sweep, all with the reference case's A = 0.61598 rad:
+/// mixed (the reference set), pure |β| (C_lpp = 0, C_lpβ carrying all of D) and pure |p|
 /// (C_lpβ = 0, C_lpp carrying all of D).
 fn damping_mixes() -> [(&'static str, Eq5Roll); 3] {
     let mixed = Eq5Roll::from_case(&delta80(), Kinematics::Paper);
@@ -64,8 +64,8 @@ fn scaled(model: &Eq5Roll, epsilon: f64) -> Eq5Roll {
 
 /// The core acceptance test: the 1-DOF closed form (Eqs. 7–9) against the exact limit cycle
 /// (Poincaré-section shooting) over ε = 0.01…1 for the three damping mixes; amplitude (first
-/// harmonic and peak) and period within the spec §4.1 tolerance of each ε. Prints the error
-/// table (simulation minus theory, % of theory), as in spec §4.1.
+/// harmonic and peak) and period within the docs/theory.md §4.1 tolerance of each ε. Prints the error
+/// table (simulation minus theory, % of theory), as in docs/theory.md §4.1.
 #[test]
 fn bt_against_exact_limit_cycle_sweep() {
     println!("eps    | mix          | A_peak err % | A1 err %  | T err %");
@@ -93,7 +93,7 @@ fn bt_against_exact_limit_cycle_sweep() {
     }
 }
 
-/// The spec §4.1 case itself by long simulation (ε = 0.021): transients from 0.05A and from
+/// The docs/theory.md §4.1 case itself by long simulation (ε = 0.021): transients from 0.05A and from
 /// 2A both settle on the Eq. 9 cycle within 0.05% in amplitude and period, and agree with each
 /// other to the simulation's settling tolerance (1e-6 relative, 1e-5 allowed: two runs).
 #[test]
@@ -109,7 +109,7 @@ fn spec_case_by_simulation() {
         let period = sim.period.unwrap();
         let tol = tolerance(bt.epsilon);
         println!(
-            "spec 4.1 by simulation from {start}A: A1 err {:.2e}, peak err {:.2e}, T err {:.2e} ({} cycles)",
+            "theory 4.1 case by simulation from {start}A: A1 err {:.2e}, peak err {:.2e}, T err {:.2e} ({} cycles)",
             rel(sim.amplitude_first_harmonic, bt.amplitude),
             rel(sim.amplitude_peak, bt.amplitude),
             rel(period, bt.period),

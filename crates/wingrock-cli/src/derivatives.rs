@@ -4,7 +4,7 @@
 //! docs/aero-model.md), builds the vortex-lattice model once and evaluates the derivative set at
 //! every requested angle of attack. The analytic potential-flow derivatives are always reported
 //! (`body`, `stability`); without `--potential` the nonlinear model with vortex lift (issue 4)
-//! adds the paper's derivatives at an average dynamic condition (spec §3) and a table of each
+//! adds the paper's derivatives at an average dynamic condition (docs/theory.md §3) and a table of each
 //! effect's contribution. The optional `[vortex_lift]` table sets that condition and the
 //! effects. The case-file keys and the JSON field names are a public contract. Degrees exist only
 //! here; the library gets radians.
@@ -400,7 +400,7 @@ fn spacing_name(s: Spacing) -> &'static str {
 ///
 /// `alphas_deg` empty: the case's `[flight] alpha_deg`. The analytic potential-flow derivatives
 /// at (α, β) are always given. Without `potential`, the nonlinear model with vortex lift also
-/// gives the spec §3 derivatives at the average condition of `[vortex_lift]` and the contribution
+/// gives the docs/theory.md §3 derivatives at the average condition of `[vortex_lift]` and the contribution
 /// of each effect; the JSON says which with `"vortex_lift"`.
 pub fn derivatives(
     path: &Path,
@@ -526,7 +526,7 @@ pub fn derivatives(
     out.push_str(&table(&header, &rows));
     if !potential {
         out.push_str(&format!(
-            "\nNonlinear derivatives (body axes, secant, spec \u{a7}3 reading \"{}\") at beta_ave = {} deg, pbar_ave = {}, pbar_max = {}:\n\n",
+            "\nNonlinear derivatives (body axes, secant, docs/theory.md \u{a7}3 reading \"{}\") at beta_ave = {} deg, pbar_ave = {}, pbar_max = {}:\n\n",
             reading_name(case.average.reading),
             case.average.beta_ave_deg,
             case.average.pbar_ave,

@@ -181,7 +181,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
         return Err("key model.aero is used only with [geometry]: expected no aero model with [derivatives]".into());
     }
     // R1 is the paper's reading for its aerodynamic code; for user derivatives in the Eq. 3
-    // form R3 is exact, so the sweep then agrees with `wingrock predict` (spec §3).
+    // form R3 is exact, so the sweep then agrees with `wingrock predict` (docs/theory.md §3).
     let reading = match m.and_then(|m| m.reading.as_deref()) {
         None => match aero {
             AeroKind::Geometry => Reading::Paper,

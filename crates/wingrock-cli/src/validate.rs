@@ -95,11 +95,11 @@ fn opts(cf: &CaseFile) -> PredictOptions {
     }
 }
 
-/// The core: closed forms, averaging and HB1 against the spec's values and the time domain.
+/// The core: closed forms, averaging and HB1 against the reference values of docs/theory.md §4 and the time domain.
 fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     let sim = SimOptions::default();
     // Spec §4.1: Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s (printed to 5 digits; the
-    // fixture's b = 0.35265 ft, S = 0.17633 ft² are the spec's rounded 0.3527, 0.1763 refined).
+    // fixture's b = 0.35265 ft, S = 0.17633 ft² are the rounded 0.3527, 0.1763 of docs/theory.md §4.1 refined).
     let cf = case(DELTA80, "delta80_derivatives.toml")?;
     let c = cf.case_at(30.0).map_err(|e| e.0)?;
     let p = predict(&c, &opts(&cf)).map_err(|e| e.to_string())?;
@@ -107,7 +107,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     rows.push(judged(
         "Eq. 7 frequency Ω, rad/s",
         "delta80_derivatives.toml",
-        "5.8493 (spec §4.1)".into(),
+        "5.8493 (docs/theory.md §4.1)".into(),
         format!("{:.5}", cy.omega),
         rel(cy.omega, 5.8493),
         1e-4,
@@ -116,7 +116,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     rows.push(judged(
         "Eq. 9 amplitude A, rad",
         "delta80_derivatives.toml",
-        "0.61598 (spec §4.1)".into(),
+        "0.61598 (docs/theory.md §4.1)".into(),
         format!("{:.6}", cy.amplitude),
         rel(cy.amplitude, 0.61598),
         1e-4,
@@ -125,7 +125,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     rows.push(judged(
         "period P = 2π/Ω, s",
         "delta80_derivatives.toml",
-        "1.0742 (spec §4.1)".into(),
+        "1.0742 (docs/theory.md §4.1)".into(),
         format!("{:.5}", cy.period),
         rel(cy.period, 1.0742),
         1e-4,
@@ -133,7 +133,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     ));
     let m = simulate_roll(&Eq5Roll::from_case(&c, Kinematics::Paper), 5f64.to_radians(), 0.0, &sim)
         .map_err(|e| e.to_string())?;
-    // ε = L_p0/Ω ≈ 0.02: first-order theory within 0.05 % (spec §4.1 table, ε ≤ 0.1).
+    // ε = L_p0/Ω ≈ 0.02: first-order theory within 0.05 % (docs/theory.md §4.1 table, ε ≤ 0.1).
     rows.push(judged(
         "Eq. 9 A against the simulated first harmonic",
         "delta80_derivatives.toml",
@@ -174,7 +174,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     let mut row = judged(
         "unstable threshold cycle A = π/10, rad",
         "delta80_threshold_cycle.toml",
-        "0.314159 (spec §4.1)".into(),
+        "0.314159 (docs/theory.md §4.1)".into(),
         format!("{:.6} ({})", t.amplitude, if t.stable { "stable" } else { "unstable" }),
         rel(t.amplitude, PI / 10.0),
         1e-12,
@@ -245,13 +245,13 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
         reference: format!("{:.3} deg (simulation)", m.amplitude_first_harmonic.to_degrees()),
         computed: format!("{:.3} deg", pa.amplitude.to_degrees()),
         error: format!("{:.2e}", rel(pa.amplitude, m.amplitude_first_harmonic)),
-        tolerance: "not asserted (spec §2.3)".into(),
+        tolerance: "not asserted (docs/theory.md §2.3)".into(),
         verdict: Verdicts::Differs,
     });
     Ok(())
 }
 
-/// The outer iteration (spec §3) and the sweep on user derivatives.
+/// The outer iteration (docs/theory.md §3) and the sweep on user derivatives.
 fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     for (reading, reference, label) in [
         ("consistent", 0.615980, "R3 fixed point = Eq. 9, rad"),
@@ -264,12 +264,12 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
         let sc = sweep_case::parse(&text, "delta80")?;
         let r = run(&sc.spec, &Silent).map_err(|e| e.to_string())?;
         let a = r.points[0].cycle().map_or(f64::NAN, |c| c.amplitude);
-        // The spec's values are for b = 2 tan 10°, S = tan 10° exactly; the fixture's 5-digit
+        // The values of docs/theory.md §4.1 are for b = 2 tan 10°, S = tan 10° exactly; the fixture's 5-digit
         // b and S move the sixth decimal, and the iteration stops within ~5e-6 rad.
         rows.push(judged(
             &format!("outer iteration, {label}"),
             "delta80_derivatives.toml",
-            format!("{reference} (spec §3)"),
+            format!("{reference} (docs/theory.md §3)"),
             format!("{a:.6} in {} iterations", r.points[0].iteration.iterations()),
             (a - reference).abs(),
             2e-5,
@@ -297,9 +297,9 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
         .and_then(|p| p.cycle())
         .map_or(f64::NAN, |c| c.amplitude);
     rows.push(judged(
-        "table sweep at 30° = spec §4.1 set, rad",
+        "table sweep at 30° = docs/theory.md §4.1 set, rad",
         "delta80_table_sweep.toml",
-        "0.61598 (spec §4.1)".into(),
+        "0.61598 (docs/theory.md §4.1)".into(),
         format!("{at30:.6}"),
         rel(at30, 0.61598),
         1e-4,

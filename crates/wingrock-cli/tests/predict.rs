@@ -3,8 +3,8 @@
 use crate::support::{fixture, num, run, run_json};
 
 /// Eqs. 7-9 evaluated by hand from the fixture's inputs (an independent formula in the test), to
-/// round-off; and the spec §4.1 printed values (Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s).
-/// The spec's table used S and b rounded to 4 digits (0.1763 ft², 0.3527 ft). Rounding to 4
+/// round-off; and the docs/theory.md §4.1 printed values (Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s).
+/// The table of docs/theory.md §4.1 used S and b rounded to 4 digits (0.1763 ft², 0.3527 ft). Rounding to 4
 /// digits moves S by at most 2.8e-4 and b by 1.4e-4 relative, so Ω ∝ √(Sb) by at most 2.1e-4: the
 /// tolerance on the printed values is half a unit in the last digit plus 2.1e-4 relative.
 #[test]

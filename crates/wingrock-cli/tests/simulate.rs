@@ -2,7 +2,7 @@
 
 use crate::support::{fixture, num, run_json};
 
-/// ε = L_p0/Ω ≈ 0.02 for this case, so the spec §4.1 tolerance for ε ≤ 0.1 applies: 0.05 % in
+/// ε = L_p0/Ω ≈ 0.02 for this case, so the docs/theory.md §4.1 tolerance for ε ≤ 0.1 applies: 0.05 % in
 /// amplitude and period between first-order theory and the settled simulation.
 #[test]
 fn simulation_confirms_the_contract_case() {

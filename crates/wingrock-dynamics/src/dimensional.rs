@@ -14,7 +14,7 @@
 //! | $Y_0, Y_\beta$ | $\bar q S C_{Y_{0,\beta}}/(m V)$ | s⁻¹ |
 //! | $Y_p, Y_r$ | $\bar q S b C_{Y_{p,r}}/(2 m V^2)$ | 1 |
 //!
-//! (Spec §1.1; FLAG N1: $Y_r$ uses $C_{Y_r}$.)
+//! (Spec §1.1; docs/theory.md §1.1: $Y_r$ uses $C_{Y_r}$.)
 
 use crate::types::Case;
 use serde::{Deserialize, Serialize};
@@ -62,12 +62,12 @@ pub struct DimensionalDerivatives {
     pub y_beta: f64,
     /// Y_p, dimensionless.
     pub y_p: f64,
-    /// Y_r, dimensionless (FLAG N1: from C_Yr).
+    /// Y_r, dimensionless (docs/theory.md §1.1: from C_Yr).
     pub y_r: f64,
 }
 
 impl DimensionalDerivatives {
-    /// Convert the nondimensional set of `case` (nomenclature, spec §1.1).
+    /// Convert the nondimensional set of `case` (nomenclature, docs/theory.md §1.1).
     pub fn from_case(case: &Case) -> Self {
         let f = &case.flight;
         let d = &case.derivatives;
@@ -107,14 +107,14 @@ impl DimensionalDerivatives {
 /// $$\bar I = \Big(1 - \frac{I_{xz}^2}{I_{xx}I_{zz}}\Big)^{-1},\quad
 ///   \bar L_X = \bar I\Big(L_X + \frac{I_{xz}}{I_{xx}}N_X\Big),\quad
 ///   \bar N_X = \frac{\bar I}{\cos\alpha_s}\Big(\frac{I_{xz}}{I_{zz}}L_X + N_X\Big)$$
-/// for X ∈ {0, β, p0, pβ, pp, r} (FLAG 15b: the printed "rβ" is pβ).
+/// for X ∈ {0, β, p0, pβ, pp, r} (docs/theory.md §1.3: the printed "rβ" is pβ).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct BarredDerivatives {
     /// L̄_X, coefficients of Eq. 13.
     pub l: MomentDerivatives,
     /// N̄_X, coefficients of Eq. 14.
     pub n: MomentDerivatives,
-    /// Ȳ_0 = Y_0 (FLAG 15a), rad/s.
+    /// Ȳ_0 = Y_0 (docs/theory.md §1.3), rad/s.
     pub y0: f64,
     /// Ȳ_β = Y_β, s⁻¹.
     pub y_beta: f64,

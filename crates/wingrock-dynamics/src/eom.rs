@@ -41,11 +41,11 @@ pub enum Kinematics {
     #[default]
     Paper,
     /// Exact forms: $\sin\beta = \sin\alpha_s\sin\varphi$ (free-to-roll about the wind axis,
-    /// spec §1.2) and $\bar Y_\varphi\sin\varphi$ in Eq. 12 (spec FLAG 15c).
+    /// docs/theory.md §1.2) and $\bar Y_\varphi\sin\varphi$ in Eq. 12 (docs/theory.md §1.3).
     Exact,
 }
 
-/// The paper's 1-DOF wing-rock equation, Eq. 5 (spec §1.2):
+/// The paper's 1-DOF wing-rock equation, Eq. 5 (docs/theory.md §1.2):
 ///
 /// $$\ddot\varphi = L_0 + L_\beta\beta + \big(L_{p0} + L_{p\beta}|\beta| + L_{pp}|\dot\varphi|\big)\dot\varphi$$
 ///
@@ -53,7 +53,7 @@ pub enum Kinematics {
 /// $s L_\beta\varphi + s L_{p\beta}|\varphi|\dot\varphi$), or $\beta = \arcsin(s\sin\varphi)$
 /// ([`Kinematics::Exact`]).
 ///
-/// The coefficients are the dimensional derivatives of the nomenclature (spec §1.1):
+/// The coefficients are the dimensional derivatives of the nomenclature (docs/theory.md §1.1):
 /// `l0` s⁻², `l_beta` s⁻² rad⁻¹, `l_p0` s⁻¹, `l_pbeta` s⁻¹ rad⁻¹, `l_pp` dimensionless.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Eq5Roll {
@@ -74,7 +74,7 @@ pub struct Eq5Roll {
 }
 
 impl Eq5Roll {
-    /// The Eq. 5 coefficients of `case` (nomenclature, spec §1.1). No validation is done here;
+    /// The Eq. 5 coefficients of `case` (nomenclature, docs/theory.md §1.1). No validation is done here;
     /// call [`Case::validate_1dof`] first if the case comes from a user.
     pub fn from_case(case: &Case, kinematics: Kinematics) -> Self {
         let dim = DimensionalDerivatives::from_case(case);
@@ -172,7 +172,7 @@ impl RollModel for PolynomialRoll {
     }
 }
 
-/// The 3-DOF sideslip–roll–yaw model, Eqs. 12–14 (spec §1.3), with $p = \dot\varphi$ (Eq. 10)
+/// The 3-DOF sideslip–roll–yaw model, Eqs. 12–14 (docs/theory.md §1.3), with $p = \dot\varphi$ (Eq. 10)
 /// and $r = \dot\psi\cos\alpha_s$ (Eq. 11) already folded into the barred derivatives (Eq. 15):
 ///
 /// $$\dot\beta = \bar Y_0 + \bar Y_\beta\beta + \bar Y_p\dot\varphi + \bar Y_r\dot\psi + \bar Y_\varphi\varphi \qquad (12)$$
@@ -180,7 +180,7 @@ impl RollModel for PolynomialRoll {
 /// $$\ddot\psi = \bar N_0 + \bar N_\beta\beta + (\bar N_{p0} + \bar N_{p\beta}|\beta| + \bar N_{pp}|\dot\varphi|)\dot\varphi + \bar N_r\dot\psi \qquad (14)$$
 ///
 /// [`Kinematics::Exact`] replaces $\bar Y_\varphi\varphi$ by $\bar Y_\varphi\sin\varphi$
-/// (spec FLAG 15c). Full state $y = [\beta, \varphi, p, \psi, \dot\psi]$ (rad, rad, rad/s, rad,
+/// (docs/theory.md §1.3). Full state $y = [\beta, \varphi, p, \psi, \dot\psi]$ (rad, rad, rad/s, rad,
 /// rad/s). Nothing depends on $\psi$, so the dynamics live on the reduced state
 /// $z = [\beta, \varphi, p, \dot\psi]$ ([`ThreeDof::rhs_reduced`]).
 #[derive(Debug, Clone, Copy, PartialEq)]

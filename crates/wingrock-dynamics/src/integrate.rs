@@ -15,8 +15,9 @@
 //! cut into [`EVENT_SUBDIVISIONS`] pieces to catch two zeros in one step, a sign change brackets
 //! the root, and the Illinois variant of regula falsi refines it to a few ulps of $t$.
 //!
-//! Why in-house (rather than a crate): see `/work/shared/stack.md` §4 — the exact peak and
-//! crossing times that limit-cycle measurement needs must come from code we own and test.
+//! Why in-house rather than a crate: the exact peak and crossing times that limit-cycle
+//! measurement needs come from the dense output and the event location, and those must be code
+//! we own and test.
 
 use crate::error::DynamicsError;
 

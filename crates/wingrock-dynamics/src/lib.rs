@@ -35,7 +35,7 @@
 //!
 //! ```
 //! use wingrock_dynamics::{Eq5Roll, Kinematics, SimOptions, Verdict, periodic_orbit_roll, simulate_roll};
-//! // Eq. 5 coefficients of the spec §4.1 80° delta (s⁻², s⁻¹, 1).
+//! // Eq. 5 coefficients of the docs/theory.md §4.1 80° delta (s⁻², s⁻¹, 1).
 //! let m = Eq5Roll { l0: 0.0, sin_alpha: 0.5, l_beta: -68.43, l_p0: 0.1207, l_pbeta: -0.724,
 //!                   l_pp: -0.00851, kinematics: Kinematics::Paper };
 //! let sim = simulate_roll(&m, 0.1, 0.0, &SimOptions::default())?;

@@ -1,5 +1,5 @@
 //! Reference cases shared by the tests, the benchmarks and the docs, so that every place that
-//! says "the spec §4.1 case" or "the flying wing" means the same numbers.
+//! says "the docs/theory.md §4.1 case" or "the flying wing" means the same numbers.
 //!
 //! Units: ft, slug, s. Each case says where its numbers come from; "representative" means
 //! chosen to exercise the theory, not measured.
@@ -11,10 +11,10 @@ pub const RHO_SEA_LEVEL_US: f64 = 0.002377;
 /// Standard gravity, ft/s² (rounded as in the solver tests).
 pub const G_US: f64 = 32.174;
 
-/// The 80° flat delta free-to-roll model of spec §4.1 with the exact planform
+/// The 80° flat delta free-to-roll model of docs/theory.md §4.1 with the exact planform
 /// ($c_r = 1$ ft, $b = 2c_r\tan 10°$, $S = c_r b/2$), $I_{xx} = 2.7\times10^{-4}$ slug ft²,
-/// V = 50 ft/s, α_s = 30°, and the spec's representative derivatives
-/// (C_lβ = −0.10, C_lp0 = +0.05, C_lpβ = −0.30, C_lpp = −1.0). The spec's printed
+/// V = 50 ft/s, α_s = 30°, and the representative derivatives
+/// (C_lβ = −0.10, C_lp0 = +0.05, C_lpβ = −0.30, C_lpp = −1.0). The printed
 /// Ω = 5.8493 rad/s and A = 0.61598 rad come from this exact geometry.
 pub fn delta80_spec_4_1() -> Case {
     let span = 2.0 * 10f64.to_radians().tan();

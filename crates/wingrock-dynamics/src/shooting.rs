@@ -1,5 +1,5 @@
 //! Exact periodic orbits by Poincaré-section shooting, with their Floquet multipliers
-//! (spec §5.1, §5.6: the "exact" limit cycle against which the first-order theory is judged).
+//! (docs/theory.md §5.1, §5.6: the "exact" limit cycle against which the first-order theory is judged).
 //!
 //! **Section.** $\Sigma = \{p = \dot\varphi = 0,\ \dot p < 0\}$: the positive roll peak. The
 //! return map $P: \Sigma \to \Sigma$ follows the flow through the next negative peak to the next

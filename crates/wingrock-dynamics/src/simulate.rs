@@ -1,4 +1,4 @@
-//! Time-domain simulation to a settled state, and measurement of the limit cycle (spec §5.5).
+//! Time-domain simulation to a settled state, and measurement of the limit cycle (docs/theory.md §5.5).
 //!
 //! The equations of motion are integrated with [`crate::integrate::Dopri5`] and measured cycle by
 //! cycle on the dense output.
@@ -37,7 +37,7 @@
 //! * [`Verdict::Diverges`] ([`StopReason::DivergenceBound`]): $|\varphi| > $ [`DIVERGENCE_ROLL`]
 //!   $= 2\pi$ (a full revolution) or, in 3-DOF, $|\beta| > $ [`DIVERGENCE_SIDESLIP`] $= \pi/2$.
 //!   The roll bound is generous because Eq. 5 with Paper kinematics is a polynomial model whose
-//!   cycles may exceed π/2 (the spec's "pure |p|" sweep has A = 2.86 rad); the linear models
+//!   cycles may exceed π/2 (the "pure |p|" sweep of docs/theory.md §4.1 has A = 2.86 rad); the linear models
 //!   otherwise grow without bound.
 //! * [`Verdict::Decays`], settled, when either
 //!   - the cycle amplitude has fallen monotonically (three cycles) below [`DECAY_FRACTION`]

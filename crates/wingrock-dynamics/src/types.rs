@@ -9,7 +9,7 @@
 //! * a *positive* roll-damping term ($C_{l_{p0}} > 0$) is *destabilising*, as in the paper;
 //! * the damping terms $C_{l_{p\beta}}$, $C_{l_{pp}}$ are slopes of the **secant** total damping
 //!   $C_{l_{pt}}(\beta,\bar p) = [C_l(\beta,\bar p) - C_l(\beta,0)]/\bar p$ with respect to
-//!   $|\beta|$ and $|\bar p|$ (spec FLAG N2), not tangents.
+//!   $|\beta|$ and $|\bar p|$ (docs/theory.md §1.1), not tangents.
 
 use crate::error::{DynamicsError, finite, positive};
 use serde::{Deserialize, Serialize};
@@ -128,7 +128,7 @@ impl ReferenceGeometry {
 /// $$C_l = C_{l_0} + C_{l_\beta}\beta + (C_{l_{p0}} + C_{l_{p\beta}}|\beta| + C_{l_{pp}}|\bar p|)\bar p + C_{l_r}\bar r$$
 ///
 /// Per radian, body axes, $\bar p = pb/2V$, $\bar r = rb/2V$; damping slopes are **secant**
-/// slopes (spec FLAG N2). The yaw-moment set has the same form; the side force is linear.
+/// slopes (docs/theory.md §1.1). The yaw-moment set has the same form; the side force is linear.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct Derivatives {
     /// C_l0: rolling moment at zero sideslip and rate.

@@ -2,7 +2,7 @@
 
 use wingrock_dynamics::{Case, Derivatives, FlightCondition, MassProperties, ReferenceGeometry};
 
-/// The 80° delta free-to-roll model of spec §4.1 (ft, slug, s): c_r = 1 ft, b = 2 c_r tan 10°,
+/// The 80° delta free-to-roll model of docs/theory.md §4.1 (ft, slug, s): c_r = 1 ft, b = 2 c_r tan 10°,
 /// S = c_r b / 2, I_xx = 2.7e-4 slug ft², V = 50 ft/s, ρ = 0.002377 slug/ft³, α_s = 30°.
 pub fn delta80() -> Case {
     let span = 2.0 * 10f64.to_radians().tan();
@@ -26,7 +26,7 @@ pub fn delta80() -> Case {
     }
 }
 
-/// The spec §4.1 unstable-cycle case: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 (A = π/10 exactly).
+/// The docs/theory.md §4.1 unstable-cycle case: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 (A = π/10 exactly).
 pub fn delta80_unstable() -> Case {
     let mut c = delta80();
     c.derivatives.cl_p0 = -0.02;

@@ -1,4 +1,4 @@
-//! Dimensional and barred derivatives (spec §1.1, Eq. 15, Eq. 19's g/f/h) against the spec's
+//! Dimensional and barred derivatives (docs/theory.md §1.1, Eq. 15, Eq. 19's g/f/h) against the
 //! printed values and independent hand evaluations.
 
 use crate::common::{delta80, rel};
@@ -52,7 +52,7 @@ fn full_case() -> Case {
 #[test]
 fn spec_4_1_dimensional_derivatives() {
     let d = DimensionalDerivatives::from_case(&delta80());
-    // Tolerance: half a unit in the last digit the spec prints.
+    // Tolerance: half a unit in the last digit docs/theory.md prints.
     assert!((d.l.beta - -68.43).abs() <= 0.005, "L_beta = {}", d.l.beta);
     assert!((d.l.p0 - 0.1207).abs() <= 0.00005, "L_p0 = {}", d.l.p0);
     assert!((d.l.pbeta - -0.724).abs() <= 0.0005, "L_pbeta = {}", d.l.pbeta);
@@ -130,7 +130,7 @@ fn eq15_barred_derivatives_match_hand_evaluation() {
         assert!(rel(lb, lbar(lx, nx)) <= ROUND_OFF, "Lbar_{x}: {lb} vs {}", lbar(lx, nx));
         assert!(rel(nb, nbar(lx, nx)) <= ROUND_OFF, "Nbar_{x}: {nb} vs {}", nbar(lx, nx));
     }
-    assert_eq!(bar.y0, d.y0); // FLAG 15a
+    assert_eq!(bar.y0, d.y0); // docs/theory.md §1.3
     assert_eq!(bar.y_beta, d.y_beta);
     assert!(rel(bar.y_p, d.y_p + sa) <= ROUND_OFF);
     assert!(rel(bar.y_r, (d.y_r - ca) * ca) <= ROUND_OFF);

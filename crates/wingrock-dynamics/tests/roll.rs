@@ -102,7 +102,7 @@ fn linear_negative_roll_damping_diverges() {
 
 /// Spec §4.1: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 has an unstable cycle at A = π/10
 /// (first order; exact for the averaged equation). Here ε = |L_p0|/Ω = 0.008 < 0.01, so the
-/// spec's ε = 0.01 row for "pure |β|" bounds the exact cycle's departure from theory:
+/// ε = 0.01 row of docs/theory.md §4.1 for "pure |β|" bounds the exact cycle's departure from theory:
 /// amplitude 0.0000 % (< 5e-7, half the last printed digit), period 0.0002 % (< 2.5e-6).
 #[test]
 fn unstable_cycle_threshold() {
@@ -123,7 +123,7 @@ fn unstable_cycle_threshold() {
     let (re, im) = orbit.floquet_multipliers[0];
     assert_eq!((orbit.floquet_multipliers.len(), im), (1, 0.0));
     assert!(re > 1.0);
-    // ln μ = F'(A) T + O(ε²) relative, F'(A) = −L_p0/2 (spec §2.2).
+    // ln μ = F'(A) T + O(ε²) relative, F'(A) = −L_p0/2 (docs/theory.md §2.2).
     assert!(rel(re.ln(), -m.l_p0 * orbit.period / 2.0) < eps * eps, "mu {re}");
 
     let below = simulate_roll(&m, 0.9 * orbit.amplitude_peak, 0.0, &SimOptions::default()).unwrap();
@@ -157,7 +157,7 @@ fn stable_cycle_shooting_matches_simulation() {
     let sim = simulate_roll(&m, 0.3, 0.0, &SimOptions::default()).unwrap();
     assert!(sim.settled);
     assert!(rel(sim.amplitude_peak, orbit.amplitude_peak) < 1.3e-6);
-    // First-order theory: ε = 0.021 lies between the spec's ε = 0.01 and 0.03 rows, so the
+    // First-order theory: ε = 0.021 lies between the ε = 0.01 and 0.03 rows of docs/theory.md §4.1, so the
     // "mixed" amplitude error is below 0.0006 % and the period error below 0.0003 %.
     assert!(rel(orbit.amplitude_peak, eq9_amplitude(&m)) < 6e-6);
     assert!(rel(orbit.period, TAU / omega(&m)) < 3e-6);
@@ -314,7 +314,7 @@ fn bad_inputs_are_rejected() {
     assert!(periodic_orbit_roll(&div, 0.5).is_err());
 }
 
-/// Shooting reproduces every printed entry of the spec §4.1 ε-table (errors of the exact
+/// Shooting reproduces every printed entry of the docs/theory.md §4.1 ε-table (errors of the exact
 /// cycle relative to first-order theory, in %), to half a unit of the last printed digit. The
 /// damping derivatives are scaled by a common λ so that only ε = L_p0/Ω varies; "pure |β|" has
 /// C_lpp = 0, "pure |p|" C_lpβ = 0.

@@ -1,5 +1,5 @@
 //! The paper's finite-difference recipe for the nonlinear derivatives at the *average dynamic
-//! conditions* (Hsu & Lan 1985, Eqs. 23–26; spec §3), in both readings.
+//! conditions* (Hsu & Lan 1985, Eqs. 23–26; docs/theory.md §3), in both readings.
 //!
 //! The limit cycle $\varphi = A\cos\Omega t$ is represented by the half-amplitude ellipse of
 //! Eq. 23, $\varphi^2 + \dot\varphi^2/\Omega^2 = A^2/4$. Its two "average" points are
@@ -8,7 +8,7 @@
 //! $$\beta_{ave} = \frac A2\sin\alpha_s,\qquad \bar p_{ave} = \frac{\Omega A b}{4V},\qquad
 //!   \bar p_{max} = 2\bar p_{ave}.$$
 //!
-//! The damping derivatives are slopes of the **secant** total damping (spec FLAG N2)
+//! The damping derivatives are slopes of the **secant** total damping (docs/theory.md §1.1)
 //!
 //! $$C_{l_{pt}}(\beta, \bar p) = \frac{C_l(\beta, \bar p) - C_l(\beta, 0)}{\bar p},$$
 //!
@@ -16,14 +16,14 @@
 //!
 //! | | R1 "paper" ([`Reading::Paper`]) | R3 "consistent" ([`Reading::Consistent`]) |
 //! |---|---|---|
-//! | $C_{l_{p0}}$ | $D_2 = C_{l_{pt}}(0, \bar p_{ave})$ (FLAG I2) | $D_0 = C_{l_{pt}}(0, 0)$ |
+//! | $C_{l_{p0}}$ | $D_2 = C_{l_{pt}}(0, \bar p_{ave})$ (docs/theory.md §3) | $D_0 = C_{l_{pt}}(0, 0)$ |
 //! | $C_{l_{p\beta}}$ | $(D_1 - C_{l_{p0}})/\beta_{ave}$ | the same |
 //! | $C_{l_{pp}}$ | $(D_3 - D_1)/\bar p_{max}$ | the same |
 //!
 //! with $D_1 = C_{l_{pt}}(\beta_{ave}, 0)$ and $D_3 = C_{l_{pt}}(\beta_{ave}, \bar p_{max})$.
 //! For the Eq. 3 model $C_{l_{pt}} = c_0 + c_1|\beta| + c_2|\bar p|$, R3 returns $c_0, c_1, c_2$
 //! exactly and R1 returns $C_{l_{p0}} = c_0 + c_2\bar p_{ave}$,
-//! $C_{l_{p\beta}} = c_1 - c_2\bar p_{ave}/\beta_{ave}$, $C_{l_{pp}} = c_2$ (spec §3).
+//! $C_{l_{p\beta}} = c_1 - c_2\bar p_{ave}/\beta_{ave}$, $C_{l_{pp}} = c_2$ (docs/theory.md §3).
 //!
 //! A secant at zero rate, $C_{l_{pt}}(\beta, 0)$, is the limit $\bar p \to 0^+$; it is taken with
 //! the one-sided three-point formula of [`zero_rate_slope`], which is exact for the
@@ -37,7 +37,7 @@ use crate::error::ModelError;
 use crate::oracle::{AeroState, AerodynamicModel, Coefficients};
 use serde::{Deserialize, Serialize};
 
-/// The paper's start value of the outer iteration, $\beta_{ave} = 10°$ (spec §3, step 0), rad.
+/// The paper's start value of the outer iteration, $\beta_{ave} = 10°$ (docs/theory.md §3, step 0), rad.
 pub const PAPER_START_BETA: f64 = 10.0 * std::f64::consts::PI / 180.0;
 
 /// Default step $h$ of the zero-rate and zero-sideslip limits ([`zero_rate_slope`]).
@@ -48,12 +48,12 @@ pub const PAPER_START_BETA: f64 = 10.0 * std::f64::consts::PI / 180.0;
 /// rock cycle (0.005–0.05), so the limit is local.
 pub const DEFAULT_LIMIT_STEP: f64 = 1e-4;
 
-/// Which reading of the paper's recipe (spec §3).
+/// Which reading of the paper's recipe (docs/theory.md §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Reading {
     /// R1: $C_{l_{p0}} = C_{l_{pt}}(0, \bar p_{ave})$, the zero-sideslip damping at the average
-    /// rate (FLAG I2). Reproduces the paper's figures; its fixed point is about 2% below Eq. 9
+    /// rate (docs/theory.md §3). Reproduces the paper's figures; its fixed point is about 2% below Eq. 9
     /// for the §4.1 wing.
     #[default]
     Paper,
@@ -101,7 +101,7 @@ pub struct YawRateDerivatives {
 /// How each is taken (α fixed; $h$ = [`RecipeOptions::limit_step`]; $S_0(\cdot)$ =
 /// [`zero_rate_slope`]):
 /// * $C_{x_0} = C_x(0,0,0)$ for $x \in \{l, n, Y\}$;
-/// * $C_{x_\beta} = [C_x(\beta_{ave},0) - C_{x_0}]/\beta_{ave}$, the secant (FLAG I1);
+/// * $C_{x_\beta} = [C_x(\beta_{ave},0) - C_{x_0}]/\beta_{ave}$, the secant (docs/theory.md §3);
 /// * $C_{l_{p0}}, C_{l_{p\beta}}, C_{l_{pp}}$ and the $C_n$ set by the table of the module docs;
 /// * $C_{Y_p}$ (linear in the paper's model) as $C_{l_{p0}}$ is: the secant
 ///   $[C_Y(0,\bar p_{ave}) - C_{Y_0}]/\bar p_{ave}$ under R1, the zero-rate slope under R3;
@@ -208,7 +208,7 @@ impl SideslipSample {
         })
     }
 
-    /// Secant $C_{l_\beta} = [C_l(\beta_{ave}, 0) - C_{l_0}]/\beta_{ave}$, per rad (FLAG I1).
+    /// Secant $C_{l_\beta} = [C_l(\beta_{ave}, 0) - C_{l_0}]/\beta_{ave}$, per rad (docs/theory.md §3).
     pub fn cl_beta(&self) -> f64 {
         (self.at_beta.rolling_moment - self.at_trim.rolling_moment) / self.beta_ave
     }
@@ -225,7 +225,7 @@ impl SideslipSample {
 }
 
 /// The derivatives at the average dynamic condition $(\alpha, \beta_{ave}, \bar p_{ave})$
-/// (spec §3, steps 2–5 and 9), in the reading of `options`.
+/// (docs/theory.md §3, steps 2–5 and 9), in the reading of `options`.
 ///
 /// `beta_ave` (rad) and `pbar_ave` must be finite and > 0; $\bar p_{max} = 2\bar p_{ave}$.
 /// Fails if the model fails or returns a non-finite coefficient.
@@ -327,7 +327,7 @@ pub fn average_derivatives_from<M: AerodynamicModel + ?Sized>(
 /// The linear (zero-amplitude) lateral derivatives at α: the slopes at $\beta = \bar p = \bar r
 /// = 0$, each by [`zero_rate_slope`] with step $h$.
 ///
-/// These decide the linear stability of the trim, hence the onset of wing rock (spec §5.2):
+/// These decide the linear stability of the trim, hence the onset of wing rock (docs/theory.md §5.2):
 /// $C_{l_p}$ here is R3's $C_{l_{p0}} = C_{l_{pt}}(0, 0)$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LinearDerivatives {
@@ -498,7 +498,7 @@ fn check_positive(field: &'static str, value: f64) -> Result<f64, ModelError> {
 
 #[cfg(test)]
 mod tests {
-    //! The recipe against the synthetic Eq. 2–3 oracle (spec §3): R3 exact, R1 the closed form.
+    //! The recipe against the synthetic Eq. 2–3 oracle (docs/theory.md §3): R3 exact, R1 the closed form.
     use super::*;
 
     /// $C_l = C_{l_0} + C_{l_\beta}\beta + (c_0 + c_1|\beta| + c_2|\bar p|)\bar p + C_{l_r}\bar r$
@@ -589,7 +589,7 @@ mod tests {
         let d = average_derivatives(&Synthetic, 0.5, beta, pbar, &opts).unwrap();
         let tol = rounding(opts.limit_step);
         for (c, p0, pb, pp) in [(&CL, d.cl_p0, d.cl_pbeta, d.cl_pp), (&CN, d.cn_p0, d.cn_pbeta, d.cn_pp)] {
-            // spec §3: C_p0 = c0 + c2 p̄_ave, C_pβ = c1 − c2 p̄_ave/β_ave, C_pp = c2.
+            // docs/theory.md §3: C_p0 = c0 + c2 p̄_ave, C_pβ = c1 − c2 p̄_ave/β_ave, C_pp = c2.
             assert!((p0 - (c[2] + c[4] * pbar)).abs() <= tol);
             assert!((pb - (c[3] - c[4] * pbar / beta)).abs() <= tol / beta);
             assert!((pp - c[4]).abs() <= tol / (2.0 * pbar));

@@ -43,7 +43,7 @@ pub struct Coefficients {
 ///
 /// Implementations must be deterministic and thread-safe (sweeps call them from rayon workers).
 /// The coefficients are *total* (not per-unit-rate) values, so damping derivatives built from
-/// them are secant slopes (spec FLAG N2).
+/// them are secant slopes (docs/theory.md §1.1).
 pub trait AerodynamicModel: Sync {
     /// Body-axis coefficients at `state`.
     fn coefficients(&self, state: &AeroState) -> Result<Coefficients, ModelError>;

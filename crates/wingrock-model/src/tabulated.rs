@@ -14,7 +14,7 @@
 //!   + C_{l_r}\bar r,$$
 //!
 //! the same for $C_n$, and $C_Y = C_{Y_0} + C_{Y_\beta}\beta + C_{Y_p}\bar p + C_{Y_r}\bar r$. The
-//! damping derivatives are **secant** slopes (spec FLAG N2), so the recipe of
+//! damping derivatives are **secant** slopes (docs/theory.md §1.1), so the recipe of
 //! [`crate::average_conditions`] in its R3 reading returns them unchanged.
 //!
 //! Neither extrapolates: a state outside the tables is an [`ModelError::OutOfTableRange`].

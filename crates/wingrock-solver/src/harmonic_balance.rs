@@ -1,4 +1,4 @@
-//! The consistent first-harmonic balance HB1 of Eqs. 12–14 (spec §2.5).
+//! The consistent first-harmonic balance HB1 of Eqs. 12–14 (docs/theory.md §2.5).
 //!
 //! With $\varphi = A\cos\omega t$, $\beta = A\,\mathrm{Re}(b\,e^{i\omega t})$ and
 //! $\psi = A\,\mathrm{Re}(s\,e^{i\omega t})$ (complex mode ratios $b$, $s$: amplitude *and*
@@ -29,7 +29,7 @@
 //! linear system, whose oscillatory eigenvalue $\lambda(A) = \sigma(A) + i\omega(A)$ is the
 //! amplitude-dependent growth rate and frequency ([`HarmonicBalance::damping_at`]). Then
 //! $\dot a \approx \sigma(a)\,a$ (for the 1-DOF model this is exactly the averaged equation of
-//! spec §2.2, $\sigma = \frac12[L_{p0} + \frac{4a}{3\pi}D]$), so:
+//! docs/theory.md §2.2, $\sigma = \frac12[L_{p0} + \frac{4a}{3\pi}D]$), so:
 //!
 //! * at $A = 0$, $\lambda$ is the eigenvalue of the 4×4 linearization ([`crate::onset`]): HB1
 //!   reproduces the true onset;
@@ -141,7 +141,7 @@ pub struct DampingBranch {
     pub end: BranchEnd,
 }
 
-/// The closed-form describing functions (spec §2.5) of $|\beta|\dot\varphi$ and
+/// The closed-form describing functions (docs/theory.md §2.5) of $|\beta|\dot\varphi$ and
 /// $|\dot\varphi|\dot\varphi$ per unit roll amplitude, for $\varphi = A\cos\omega t$,
 /// $\beta = A\,\mathrm{Re}(b e^{i\omega t})$:
 ///

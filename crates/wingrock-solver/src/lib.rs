@@ -4,15 +4,15 @@
 //! point the CLI calls, [`predict()`]:
 //!
 //! * [`paper3dof`]: the paper's 3-DOF solution, Eqs. 19–22, as an exact cubic in Ω with every
-//!   root (spec §2.4), the paper's fixed-point iteration and the dimensional g/f/h forms;
-//! * [`harmonic_balance`]: the consistent first-harmonic balance HB1 (spec §2.5), with phase
+//!   root (docs/theory.md §2.4), the paper's fixed-point iteration and the dimensional g/f/h forms;
+//! * [`harmonic_balance`]: the consistent first-harmonic balance HB1 (docs/theory.md §2.5), with phase
 //!   lags, damped Newton, continuation from the linear modes and an amplitude-equation
 //!   stability label;
 //! * [`onset`]: the linear stability of the trim (4×4 for 3-DOF, 2×2 for 1-DOF): the true onset;
 //! * [`onset_alpha`](mod@onset_alpha): the onset angle of attack from an aerodynamic model
 //!   (bracketing and Brent on the small-amplitude damping, super/subcritical label);
 //! * [`outer_iteration`](mod@outer_iteration): the paper's aero–dynamics iteration at the average
-//!   dynamic conditions (Eqs. 23–26, spec §3), from any [`wingrock_model::AerodynamicModel`];
+//!   dynamic conditions (Eqs. 23–26, docs/theory.md §3), from any [`wingrock_model::AerodynamicModel`];
 //! * [`outcome`]: limit cycles, or the reason there is none (A ≤ 0, Ω² ≤ 0, no admissible
 //!   root, not converged, H undefined);
 //! * [`predict`](mod@predict): 1-DOF through `wingrock-asymptotic`, 3-DOF through the two above.

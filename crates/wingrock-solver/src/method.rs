@@ -7,9 +7,9 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Method {
-    /// The paper's Eqs. 19–22, every admissible root of the exact cubic in Ω (spec §2.4).
+    /// The paper's Eqs. 19–22, every admissible root of the exact cubic in Ω (docs/theory.md §2.4).
     Paper,
-    /// The consistent first-harmonic balance HB1 (spec §2.5).
+    /// The consistent first-harmonic balance HB1 (docs/theory.md §2.5).
     HarmonicBalance,
 }
 

@@ -1,4 +1,4 @@
-//! Linear stability of the trim: the onset of wing rock (spec §5.2).
+//! Linear stability of the trim: the onset of wing rock (docs/theory.md §5.2).
 //!
 //! The true onset is where an eigenvalue pair of the linearization crosses the imaginary axis
 //! (a Hopf bifurcation). For the 3-DOF model that is the 4×4 system on $(\beta, \varphi, p,
@@ -11,7 +11,7 @@
 //! \begin{pmatrix}\beta\\ \varphi\\ p\\ \dot\psi\end{pmatrix}$$
 //!
 //! The paper's onset $P_0 = 0$ is not this crossing, because Eqs. 19–22 drop $\bar Y_\beta$,
-//! $\bar Y_\varphi$ and $\bar N_\beta$; harmonic balance reproduces it exactly (spec §2.5).
+//! $\bar Y_\varphi$ and $\bar N_\beta$; harmonic balance reproduces it exactly (docs/theory.md §2.5).
 //!
 //! For the 1-DOF model the 2×2 on $(\varphi, \dot\varphi)$ about the equilibrium $\varphi_{eq}$
 //! ($\varphi_{eq} \ne 0$ when $C_{l_0} \ne 0$).

@@ -1,4 +1,4 @@
-//! The onset angle of attack of wing rock from an aerodynamic model (spec §5.2): where the
+//! The onset angle of attack of wing rock from an aerodynamic model (docs/theory.md §5.2): where the
 //! small-amplitude damping of the roll oscillation changes sign, found by bracketing on an α
 //! grid and refining with Brent's method.
 //!
@@ -13,13 +13,13 @@
 //! * 3-DOF, also reported ([`OnsetCriterion::PaperNetDamping`]): the paper's onset
 //!   $P_0 = \bar L_{p0} - (\bar L_r/\bar N_r)\bar N_{p0} = 0$, with $\sigma = P_0/2$.
 //!
-//! The bifurcation is labelled from the nonlinear damping at the onset (spec §2.2, §5.2):
+//! The bifurcation is labelled from the nonlinear damping at the onset (docs/theory.md §2.2, §5.2):
 //! **supercritical** (a stable cycle grows from zero on the unstable side) if
 //! $D < 0$, **subcritical** (an unstable threshold cycle on the stable side: bistable,
 //! hysteresis in α) if $D > 0$. 1-DOF: $D_c = sC_{l_{p\beta}} + (\Omega b/V)C_{l_{pp}}$ (Eq. 9);
 //! 3-DOF: the paper's frozen-mode $D = G_0P_\beta + 2\Omega_0P_p$ at the small-amplitude mode
 //! $H_0 = -\bar N_{p0}/\bar N_r$, $G_0 = \bar Y_p + H_0\bar Y_r$, $\Omega_0^2 = -G_0\bar L_\beta$
-//! (an approximation for the true onset, spec §2.3). The nonlinear slopes are R3's at a probe
+//! (an approximation for the true onset, docs/theory.md §2.3). The nonlinear slopes are R3's at a probe
 //! amplitude $\beta_{ave}$ = [`OnsetOptions::probe_beta`] (independent of it for the Eq. 3 model).
 //!
 //! The linearization is about the symmetric trim: a $C_{l_0}$, $C_{n_0}$, $C_{Y_0}$ of the model
@@ -53,7 +53,7 @@ pub enum OnsetCriterion {
     PaperNetDamping,
 }
 
-/// Super- or subcritical Hopf bifurcation (spec §5.2).
+/// Super- or subcritical Hopf bifurcation (docs/theory.md §5.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Criticality {
@@ -85,7 +85,7 @@ pub struct OnsetAlpha {
     /// Super- or subcritical.
     pub criticality: Criticality,
     /// 1-DOF only: $dA/d\alpha = -(3\pi/4)(dC_{l_{p0}}/d\alpha)/D_c$ at the onset, rad/rad
-    /// (the amplitude is linear in $\alpha - \alpha_{onset}$, spec §5.2).
+    /// (the amplitude is linear in $\alpha - \alpha_{onset}$, docs/theory.md §5.2).
     pub amplitude_slope: Option<f64>,
     /// Brent iterations used.
     pub iterations: usize,

@@ -3,7 +3,7 @@
 //!
 //! Units: amplitudes and phases in rad, frequencies in rad/s, periods in s, growth rates in 1/s.
 //! Mode ratios are those of the first harmonics: $\beta = A\,\mathrm{Re}(b\,e^{i\omega t})$,
-//! $\varphi = A\cos\omega t$, $\psi = A\,\mathrm{Re}(s\,e^{i\omega t})$ (spec §2.5); a positive
+//! $\varphi = A\cos\omega t$, $\psi = A\,\mathrm{Re}(s\,e^{i\omega t})$ (docs/theory.md §2.5); a positive
 //! phase means the variable *leads* φ.
 
 use crate::method::{Dof, Method};
@@ -50,7 +50,7 @@ pub struct LimitCycle {
 #[non_exhaustive]
 pub enum NoLimitCycleReason {
     /// The amplitude formula gives A ≤ 0 (e.g. Eq. 9 or 19 with damping and nonlinear damping
-    /// of the same sign: divergence or decay, spec §2.2 table).
+    /// of the same sign: divergence or decay, docs/theory.md §2.2 table).
     AmplitudeNotPositive {
         /// The (non-positive) amplitude the formula gave, rad.
         amplitude: f64,

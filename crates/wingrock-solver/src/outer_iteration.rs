@@ -1,4 +1,4 @@
-//! The paper's outer aero–dynamics iteration, Eqs. 23–26 (spec §3): from an aerodynamic model
+//! The paper's outer aero–dynamics iteration, Eqs. 23–26 (docs/theory.md §3): from an aerodynamic model
 //! (not a derivative set) to a self-consistent limit cycle.
 //!
 //! The nonlinear derivatives depend on the amplitude at which they are taken, and the amplitude
@@ -13,7 +13,7 @@
 //! 4. solves for the limit cycle with [`predict()`](crate::predict()) (1-DOF: Eq. 9 or
 //!    averaging; 3-DOF: the paper's Eqs. 19–22 or HB1);
 //! 5. sets $\beta_{new} = (A/2)\,G$ with $G = \sin\alpha_s$ (the paper) or the cycle's own
-//!    sideslip ratio (FLAG 26, [`BetaUpdate::ModeRatio`]);
+//!    sideslip ratio (docs/theory.md §1.4, [`BetaUpdate::ModeRatio`]);
 //! 6. stops when $|\beta_{new} - \beta_{ave}| \le \epsilon_a + \epsilon_r|\beta_{ave}|$
 //!    (1e-6 rad and 1e-6 by default), else $\beta_{ave} \leftarrow \beta_{ave} +
 //!    \omega(\beta_{new} - \beta_{ave})$ with $\omega = 1$, or $\omega_r = 0.5$ once the
@@ -47,7 +47,7 @@ use wingrock_model::{AerodynamicModel, ModelError};
 /// Near a fixed point the update is $\Delta_k \approx m\,\Delta_{k-1}$ with $m$ the slope of
 /// the map. Relaxing by $\omega$ changes the slope to $1 - \omega(1 - m)$; for $\omega = 1/2$
 /// that is $(1 + m)/2$, smaller in magnitude than $|m|$ exactly when $m < -1/3$. A faster
-/// alternating contraction (e.g. $m \approx -0.14$ for R1 on the spec §4.1 wing) is left alone.
+/// alternating contraction (e.g. $m \approx -0.14$ for R1 on the docs/theory.md §4.1 wing) is left alone.
 pub const OSCILLATION_RATIO: f64 = -1.0 / 3.0;
 
 /// Lateral trim coefficients at most this fraction of the largest coefficient magnitude at the
@@ -56,7 +56,7 @@ pub const OSCILLATION_RATIO: f64 = -1.0 / 3.0;
 /// A symmetric vortex-lattice solution has lateral loads of order 1e-16 relative to $C_L$.
 pub const TRIM_ROUNDING: f64 = 1e-12;
 
-/// How the new average sideslip follows from the amplitude (Eq. 26, spec FLAG 26).
+/// How the new average sideslip follows from the amplitude (Eq. 26, docs/theory.md §1.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BetaUpdate {
@@ -78,7 +78,7 @@ pub struct OuterIterationOptions {
     pub kinematics: Kinematics,
     /// R1 "paper" or R3 "consistent" derivatives.
     pub reading: Reading,
-    /// Eq. 26 as printed or with G (FLAG 26).
+    /// Eq. 26 as printed or with G (docs/theory.md §1.4).
     pub beta_update: BetaUpdate,
     /// Starting $\beta_{ave}$, rad (> 0).
     pub beta_start: f64,
@@ -206,7 +206,7 @@ impl OuterIteration {
     }
 }
 
-/// Run the outer iteration (spec §3) for the model at `flight.alpha_s`.
+/// Run the outer iteration (docs/theory.md §3) for the model at `flight.alpha_s`.
 ///
 /// `mass` must be valid for `options.dof` (1-DOF: I_xx only). Errors are for questions that
 /// cannot be answered (invalid input, an aerodynamic model that fails or is asked outside its

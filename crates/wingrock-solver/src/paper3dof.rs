@@ -1,4 +1,4 @@
-//! The paper's 3-DOF limit cycle, Eqs. 19–22 (spec §2.3–2.4).
+//! The paper's 3-DOF limit cycle, Eqs. 19–22 (docs/theory.md §2.3–2.4).
 //!
 //! The paper assumes in-phase modes $\beta = G\varphi$, $\psi = H\varphi$, $\varphi = A\cos\Omega t$
 //! and keeps four of the six first-harmonic balances:
@@ -8,12 +8,12 @@
 //! $$G = \bar Y_p + H\bar Y_r\quad(21)\qquad
 //!   H = -\frac{\bar N_{p0} + \frac{4A}{3\pi}(G\bar N_{p\beta} + 2\Omega\bar N_{pp})}{\bar N_r}\quad(22)$$
 //!
-//! Eliminating A, G and H leaves an exact cubic in Ω (spec §2.4), solved here for *every* root
+//! Eliminating A, G and H leaves an exact cubic in Ω (docs/theory.md §2.4), solved here for *every* root
 //! ([`cubic_solutions`]); the paper's own fixed-point iteration ([`fixed_point`]) finds one of
 //! them and is kept as a cross-check, as are the dimensional "g/f/h" second forms of Eqs. 19–22.
 //!
 //! These equations drop $\bar Y_\beta$, $\bar Y_\varphi$, $\bar N_\beta$, the yaw inertia and all
-//! phase lags (spec §2.3); they reproduce the paper's figures but not the time domain. The
+//! phase lags (docs/theory.md §2.3); they reproduce the paper's figures but not the time domain. The
 //! consistent balance is [`crate::harmonic_balance`].
 //!
 //! The 1-DOF model is the special case $G = \sin\alpha_s$, $H = 0$: Eq. 19 becomes Eq. 9 and
@@ -25,15 +25,15 @@ use crate::polynomial;
 use std::f64::consts::PI;
 use wingrock_dynamics::{BarredDerivatives, Case};
 
-/// $4/(3\pi)$: the first-harmonic gain of $|\cos\theta|$ against $\sin^2\theta$ (spec §2.2).
+/// $4/(3\pi)$: the first-harmonic gain of $|\cos\theta|$ against $\sin^2\theta$ (docs/theory.md §2.2).
 const FOUR_OVER_THREE_PI: f64 = 4.0 / (3.0 * PI);
 
 /// Convergence test of the paper's fixed-point iteration: $|\Delta G|, |\Delta H| <$ this
-/// (spec §2.4, step 6).
+/// (docs/theory.md §2.4, step 6).
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-12;
 
 /// Default iteration cap of [`fixed_point`]; the iteration converged in 6–9 iterations in every
-/// case of spec §2.4, so hitting this means it is not converging.
+/// case of docs/theory.md §2.4, so hitting this means it is not converging.
 pub const FIXED_POINT_MAX_ITERATIONS: usize = 200;
 
 /// Why the stability label of a paper cycle is what it is.
@@ -60,7 +60,7 @@ pub struct PaperSolution {
 
 impl PaperSolution {
     /// Stable iff $P_0 > 0$: with G and Ω frozen, $\dot a = \frac a2\,[P_0 + \frac{4a}{3\pi}(G P_\beta
-    /// + 2\Omega P_p)]$, so $F'(A) = -P_0/2$ (spec §2.4, step 5).
+    /// + 2\Omega P_p)]$, so $F'(A) = -P_0/2$ (docs/theory.md §2.4, step 5).
     pub fn stable(&self) -> bool {
         self.net_damping_p0 > 0.0
     }
@@ -131,7 +131,7 @@ pub fn residual_eqs_19_22(b: &BarredDerivatives, s: &PaperSolution) -> f64 {
     r19.max(r20).max(r21).max(r22)
 }
 
-/// The exact cubic in Ω to which Eqs. 19–22 reduce (spec §2.4), and the quantities behind it.
+/// The exact cubic in Ω to which Eqs. 19–22 reduce (docs/theory.md §2.4), and the quantities behind it.
 ///
 /// With $\rho = \bar L_r/\bar N_r$, $P_X = \bar L_X - \rho\bar N_X$, $c = -1/\bar L_\beta$,
 /// $q = \bar Y_r/\bar N_r$, $K_0 = \bar Y_p - q\bar N_{p0}$ and $d(\Omega) = c\Omega P_\beta + 2P_p$:
@@ -221,7 +221,7 @@ impl CubicInOmega {
     }
 }
 
-/// Every admissible root of Eqs. 19–22 (spec §2.4, steps 1–4), sorted by amplitude.
+/// Every admissible root of Eqs. 19–22 (docs/theory.md §2.4, steps 1–4), sorted by amplitude.
 ///
 /// For each real root Ω > 0 of [`CubicInOmega`]: a root where $d(\Omega)$ vanishes (relative to
 /// its two terms, below 1e-9) is spurious, introduced by multiplying through by $d$ (it happens,
@@ -292,7 +292,7 @@ pub fn cubic_solutions(b: &BarredDerivatives) -> Result<Vec<PaperSolution>, NoLi
         });
     }
     let detail = if roots.is_empty() {
-        "the cubic in Omega (spec §2.4) has no real root".to_string()
+        "the cubic in Omega (docs/theory.md §2.4) has no real root".to_string()
     } else {
         rejected.join("; ")
     };
@@ -302,7 +302,7 @@ pub fn cubic_solutions(b: &BarredDerivatives) -> Result<Vec<PaperSolution>, NoLi
     })
 }
 
-/// The paper's fixed-point iteration (spec §2.4, step 6): from $G_0$ (the paper: $\sin\alpha_s$)
+/// The paper's fixed-point iteration (docs/theory.md §2.4, step 6): from $G_0$ (the paper: $\sin\alpha_s$)
 /// and $H_0 = 0$, repeat Ω (Eq. 20) → A (Eq. 19, first form) → H (Eq. 22) → G (Eq. 21) until
 /// $|\Delta G|, |\Delta H| <$ [`FIXED_POINT_TOLERANCE`].
 ///
@@ -429,7 +429,7 @@ pub fn sideslip_ratio_eq21_dimensional(case: &Case, h_ratio: f64) -> f64 {
     sa - h_ratio * ca * ca + k * d.cy_p + h_ratio * k * d.cy_r * ca
 }
 
-/// Eq. 22, dimensional form (FLAG 22: cos α_s in the denominator):
+/// Eq. 22, dimensional form (docs/theory.md §1.3: cos α_s in the denominator):
 /// $$H = -\frac{I_{xz}C_{l_{p0}} + I_{xx}C_{n_{p0}} + \frac{4A}{3\pi}\big[G(I_{xz}C_{l_{p\beta}} +
 ///   I_{xx}C_{n_{p\beta}}) + \frac{b\Omega}{V}(I_{xz}C_{l_{pp}} + I_{xx}C_{n_{pp}})\big]}
 ///   {(I_{xz}C_{l_r} + I_{xx}C_{n_r})\cos\alpha_s}$$

@@ -1,4 +1,4 @@
-//! Real roots of a real polynomial of low degree (the cubic in Ω of spec §2.4).
+//! Real roots of a real polynomial of low degree (the cubic in Ω of docs/theory.md §2.4).
 //!
 //! Why not the companion matrix: its eigenvalues are accurate, but deciding which of them are
 //! real needs a threshold on the imaginary part, and a near-double root (a fold of limit cycles)

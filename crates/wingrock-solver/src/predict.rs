@@ -35,10 +35,10 @@ const AVERAGING_NOTE: &str = "1-DOF first-order averaging: sign of F'(A) (stable
 ///
 /// * 1-DOF ([`Case::validate_1dof`]): Eqs. 7–9 in closed form when $C_{l_0} = 0$ with the
 ///   paper's kinematics; otherwise first-order averaging by quadrature, every root on
-///   (0, [`AMPLITUDE_MAX`]] (spec §2.1). `method` is ignored.
+///   (0, [`AMPLITUDE_MAX`]] (docs/theory.md §2.1). `method` is ignored.
 /// * 3-DOF ([`Case::validate_3dof`], and $C_{Y_0} = C_{l_0} = C_{n_0} = 0$ because both methods
-///   assume a symmetric cycle, spec §2.3 (a)): [`Method::Paper`] gives every admissible root of
-///   the cubic of spec §2.4; [`Method::HarmonicBalance`] every HB1 root (spec §2.5), seeded by
+///   assume a symmetric cycle, docs/theory.md §2.3 (a)): [`Method::Paper`] gives every admissible root of
+///   the cubic of docs/theory.md §2.4; [`Method::HarmonicBalance`] every HB1 root (docs/theory.md §2.5), seeded by
 ///   the paper's roots and by continuation from the linear modes.
 ///
 /// `onset` is the linear stability of the trim. A missing limit cycle is an
@@ -162,7 +162,7 @@ fn predict_3dof(
             return Err(SolverError::InvalidInput {
                 field,
                 value,
-                expected: "0 (the 3-DOF solvers assume a symmetric limit cycle, spec §2.3 (a))",
+                expected: "0 (the 3-DOF solvers assume a symmetric limit cycle, docs/theory.md §2.3 (a))",
             });
         }
     }

@@ -4,7 +4,7 @@
 //! delta wing with a vertical fin flown as a free-flight model, in US units (ft, slug, s). Each
 //! has gravity ($\bar Y_\varphi \ne 0$), weathercock stability ($C_{n_\beta} \ne 0$), side force
 //! and yaw coupling, so that the sideslip and yaw lag the roll (the phase lags the paper's
-//! Eqs. 19–22 drop, spec §2.3). Mass and lift are roughly consistent with level flight:
+//! Eqs. 19–22 drop, docs/theory.md §2.3). Mass and lift are roughly consistent with level flight:
 //! $W/(\bar qS) \approx C_L$ of a 76° delta at that α (≈ 1.0 at 30°, 0.85 at 25°).
 
 #![allow(dead_code)] // each test module uses a different subset
@@ -66,7 +66,7 @@ pub fn delta76_30fps() -> Case {
 /// Set B: 300 ft/s, α = 25°, a 9100 lb vehicle (span 10 ft, root chord 20 ft, S = 100 ft²).
 ///
 /// Unstable basic roll damping ($C_{l_{p0}} = +0.02$), light yaw damping
-/// ($\Omega/|\bar N_r| \approx 30$: yaw is stiffness-dominated, where spec §4.2 found the paper
+/// ($\Omega/|\bar N_r| \approx 30$: yaw is stiffness-dominated, where docs/theory.md §4.2 found the paper
 /// worst).
 pub fn delta76_300fps() -> Case {
     wingrock_dynamics::reference_cases::flying_wing_76_300fps()
@@ -124,7 +124,7 @@ pub fn delta76_300fps_stable() -> Case {
     c
 }
 
-/// The 80° delta free-to-roll model of spec §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad).
+/// The 80° delta free-to-roll model of docs/theory.md §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad).
 pub fn delta80_1dof() -> Case {
     Case {
         flight: FlightCondition {

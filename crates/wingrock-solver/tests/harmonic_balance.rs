@@ -1,12 +1,12 @@
-//! HB1 (spec §2.5) against the time domain of Eqs. 12–14: the settled simulation
+//! HB1 (docs/theory.md §2.5) against the time domain of Eqs. 12–14: the settled simulation
 //! (`simulate_3dof`) and the exact periodic orbit with its Floquet multipliers (shooting), on
 //! the constructed 76° delta sets of [`crate::common`].
 //!
-//! Tolerances: spec §4.2 measured HB1 within 1% in amplitude and 0.1% in period of the
+//! Tolerances: docs/theory.md §4.2 measured HB1 within 1% in amplitude and 0.1% in period of the
 //! simulations on every set it tried; the brief for these tests asks for 1% and 0.2%. The mode
 //! ratios β/φ, ψ/φ are first harmonics of the same truncated expansion as A, so the same 1%
 //! holds for their magnitudes and 0.01 rad for their phases. The paper's Eqs. 19–22 are only
-//! printed for information (spec §4.2: never assert them against a simulation).
+//! printed for information (docs/theory.md §4.2: never assert them against a simulation).
 
 use crate::common::*;
 use wingrock_dynamics::simulate::{SimOptions, Verdict, simulate_3dof};
@@ -173,7 +173,7 @@ fn stable_origin_decays_and_hb1_finds_no_root() {
     let m = simulate_3dof(&model, [0.0, 0.05, 0.0, 0.0, 0.0], &sim).unwrap();
     assert_eq!(m.verdict, Verdict::Decays, "{m:?}");
 
-    // For information: the paper predicts a stable cycle here (spec §4.2 found the same).
+    // For information: the paper predicts a stable cycle here (docs/theory.md §4.2 found the same).
     let paper = predict(&case, &opts(Method::Paper, Kinematics::Paper)).unwrap();
     eprintln!(
         "D (stable origin): simulation decays; HB1: {text}; paper: {:?}",

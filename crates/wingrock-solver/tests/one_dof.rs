@@ -1,5 +1,5 @@
 //! The 1-DOF model: the paper's 3-DOF formulas reduce to Eq. 9 at G = sin α_s, H = 0, and
-//! `predict` reproduces the spec §4.1 numbers through `wingrock-asymptotic`.
+//! `predict` reproduces the docs/theory.md §4.1 numbers through `wingrock-asymptotic`.
 
 use crate::common::*;
 use std::f64::consts::PI;
@@ -13,7 +13,7 @@ use wingrock_solver::{AMPLITUDE_MAX, Dof, Method, Outcome, PredictOptions, cubic
 /// only differences are rounding, a few ulps.
 const SAME_FORMULA_TOL: f64 = 1e-13;
 
-/// The spec §4.1 model as a 3-DOF case with no yaw or side-force coupling: I_xz = 0,
+/// The docs/theory.md §4.1 model as a 3-DOF case with no yaw or side-force coupling: I_xz = 0,
 /// C_n = 0 except C_nr (Eq. 22 needs N̄_r ≠ 0), C_Y = 0.
 fn delta80_as_3dof() -> Case {
     let mut c = delta80_1dof();
@@ -90,7 +90,7 @@ fn hb1_reduces_to_eq9_when_the_3dof_model_is_the_1dof_one() {
     assert!(rel(c.omega, bt.omega).abs() < 1e-10);
     assert!(rel(c.g, case.flight.alpha_s.sin()).abs() < 1e-10);
     assert!(c.beta_phase.abs() < 1e-10 && c.h < 1e-10);
-    // The amplitude equation's slope is Eq. 9's F'(A) = −L_p0/2 (spec §2.2): the equivalent-
+    // The amplitude equation's slope is Eq. 9's F'(A) = −L_p0/2 (docs/theory.md §2.2): the equivalent-
     // linear σ(A) is exactly the averaged rate (see the harmonic_balance module docs); its
     // slope comes from finite differences, good to ~1e-8.
     assert!(
@@ -116,7 +116,7 @@ fn predict_reproduces_spec_4_1() {
         panic!("{:?}", p.outcome)
     };
     assert_eq!(c.len(), 1);
-    // Eq. 7 from first principles, then the spec §4.1 print: Ω = 5.8493 rad/s (its last digit
+    // Eq. 7 from first principles, then the docs/theory.md §4.1 print: Ω = 5.8493 rad/s (its last digit
     // is truncated: Ω = 5.84935…), A = 0.61598 rad, P = 1.0742 s.
     let case = delta80_1dof();
     let f = &case.flight;
@@ -130,7 +130,7 @@ fn predict_reproduces_spec_4_1() {
     assert!((c[0].period - 1.0742).abs() < 5e-5);
     assert!(c[0].stable);
     assert_eq!((c[0].g, c[0].h), (delta80_1dof().flight.alpha_s.sin(), 0.0));
-    // Onset: λ = L_p0/2 ± i(Ω² − L_p0²/4)^½ about the origin; L_p0 = 0.1207 s⁻¹ (spec §4.1).
+    // Onset: λ = L_p0/2 ± i(Ω² − L_p0²/4)^½ about the origin; L_p0 = 0.1207 s⁻¹ (docs/theory.md §4.1).
     let onset = p.onset.unwrap();
     assert!(!onset.origin_stable);
     let (re, im) = onset.eigenvalues[0];

@@ -1,4 +1,4 @@
-//! The true onset (spec §5.2, §2.5): HB1's amplitude goes to zero exactly where the oscillatory
+//! The true onset (docs/theory.md §5.2, §2.5): HB1's amplitude goes to zero exactly where the oscillatory
 //! eigenvalue pair of the 4×4 linearization crosses the imaginary axis.
 //!
 //! Continuation parameter: $\mu = C_{l_{p0}}$ of set A (everything else fixed). The onset
@@ -85,7 +85,7 @@ fn hb1_amplitude_vanishes_at_the_linear_crossing() {
         "omega(A -> 0) = {omega_zero}, linear {omega_c}"
     );
 
-    // The paper's onset P_0 = 0 is somewhere else: it drops Ȳ_β, Ȳ_φ and N̄_β (spec §5.2).
+    // The paper's onset P_0 = 0 is somewhere else: it drops Ȳ_β, Ȳ_φ and N̄_β (docs/theory.md §5.2).
     // P_0 is affine in C_lp0.
     let p = |mu: f64| {
         CubicInOmega::new(&BarredDerivatives::from_case(&case(mu)))

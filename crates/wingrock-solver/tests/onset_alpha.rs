@@ -1,4 +1,4 @@
-//! The onset angle of attack from an aerodynamic model (spec §5.2), on synthetic oracles with
+//! The onset angle of attack from an aerodynamic model (docs/theory.md §5.2), on synthetic oracles with
 //! a known root: $C_{l_{p0}}(\alpha) = k(\alpha - \alpha_0)$ (1-DOF), and the 4×4 eigenvalues
 //! checked against an independent bisection (3-DOF).
 
@@ -185,7 +185,7 @@ fn three_dof_onset_is_the_eigenvalue_crossing() {
         lo.to_degrees()
     );
     assert_ne!(o.criticality, Criticality::Undetermined);
-    // The paper's onset (P_0 = 0) is a different angle (spec §2.3): set A's yaw coupling moves it.
+    // The paper's onset (P_0 = 0) is a different angle (docs/theory.md §2.3): set A's yaw coupling moves it.
     assert_eq!(report.paper_onsets.len(), 1);
     let p = report.paper_onsets[0];
     assert_eq!(p.criterion, OnsetCriterion::PaperNetDamping);

@@ -1,4 +1,4 @@
-//! The outer aero–dynamics iteration (spec §3) on synthetic Eq. 2–3 oracles:
+//! The outer aero–dynamics iteration (docs/theory.md §3) on synthetic Eq. 2–3 oracles:
 //! R3 reproduces Eq. 9 (and the 3-DOF solutions) exactly, R1 converges to its own closed-form
 //! fixed point, the iteration counts of the paper, the relaxation, and the typed outcomes.
 
@@ -19,7 +19,7 @@ fn omega_eq7(c: &Case) -> f64 {
         .sqrt()
 }
 
-/// The fixed point of the iteration for the Eq. 3 oracle (spec §3):
+/// The fixed point of the iteration for the Eq. 3 oracle (docs/theory.md §3):
 /// $A = -(3\pi/4)c_0/[s c_1 + \kappa(\Omega b/V)c_2]$ with κ = 1 (R3, Eq. 9) or 1/2 + 3π/16 (R1).
 fn fixed_point(c: &Case, reading: Reading) -> f64 {
     let d = &c.derivatives;
@@ -31,8 +31,8 @@ fn fixed_point(c: &Case, reading: Reading) -> f64 {
     -0.75 * PI * d.cl_p0 / (c.flight.alpha_s.sin() * d.cl_pbeta + kappa * wbv * d.cl_pp)
 }
 
-/// The spec §4.1 wing with its exact geometry (c_r = 1 ft, b = 2 tan 10°, S = c_r b/2), the
-/// values behind the spec's printed 0.615980 and 0.604371 rad (the rounded b = 0.3527 ft,
+/// The docs/theory.md §4.1 wing with its exact geometry (c_r = 1 ft, b = 2 tan 10°, S = c_r b/2), the
+/// values behind the printed 0.615980 and 0.604371 rad (the rounded b = 0.3527 ft,
 /// S = 0.1763 ft² of its table shift the sixth decimal).
 fn spec_41() -> Case {
     let mut c = delta80_1dof();
@@ -92,12 +92,12 @@ fn consistent_reading_reproduces_eq9_in_two_iterations() {
     .cycles()[0]
         .amplitude;
     // R3's derivatives do not depend on β_ave for the Eq. 3 oracle: the first update is
-    // already the fixed point and the second confirms it (spec §3: "in 2 iterations").
+    // already the fixed point and the second confirms it (docs/theory.md §3: "in 2 iterations").
     assert!(iterations <= 3, "{iterations}");
     assert_eq!(iterations, 2);
     assert!((a / eq9 - 1.0).abs() <= recipe_rounding(&case), "{a} vs {eq9}");
     assert!((a / fixed_point(&case, Reading::Consistent) - 1.0).abs() <= recipe_rounding(&case));
-    // The spec's printed 0.615980 rad (6 decimals).
+    // The printed 0.615980 of docs/theory.md §3 rad (6 decimals).
     assert!((a - 0.615980).abs() <= 5e-7, "{a}");
 }
 
@@ -118,7 +118,7 @@ fn paper_reading_converges_to_its_closed_form_fixed_point() {
         (a / want - 1.0).abs() <= recipe_rounding(&case) + 1e-10,
         "{a} vs {want}"
     );
-    // The spec's printed 0.604371 rad (6 decimals): R1 is 1.9% below Eq. 9 here.
+    // The printed 0.604371 of docs/theory.md §3 rad (6 decimals): R1 is 1.9% below Eq. 9 here.
     assert!((a - 0.604371).abs() <= 5e-7, "{a}");
 }
 
@@ -126,7 +126,7 @@ fn paper_reading_converges_to_its_closed_form_fixed_point() {
 fn iteration_counts_match_the_paper_at_its_tolerance() {
     let case = delta80_1dof();
     let oracle = constant_oracle(&case);
-    // "Normally three iterations": a 0.01° tolerance on β_ave gives 4 evaluations (spec §3).
+    // "Normally three iterations": a 0.01° tolerance on β_ave gives 4 evaluations (docs/theory.md §3).
     let coarse = OuterIterationOptions {
         abs_tolerance: 0.01f64.to_radians(),
         rel_tolerance: 0.0,
@@ -248,7 +248,7 @@ fn three_dof_paper_reading_is_self_consistent_at_convergence() {
     else {
         panic!("{:?}", r.outcome)
     };
-    // Eq. 26 with G (FLAG 26) and Eq. 25 with the cycle's own Ω, to the convergence tolerance
+    // Eq. 26 with G (docs/theory.md §1.4) and Eq. 25 with the cycle's own Ω, to the convergence tolerance
     // (1e-6 rad + 1e-6 β_ave in β; p̄ scales with it by Ωb/(2VG)).
     let tol = 1e-6 + 1e-6 * beta_ave;
     assert!(*residual <= tol);

@@ -1,6 +1,6 @@
-//! The paper's Eqs. 19–22 against their own algebra (spec §2.4, §4.2): the exact cubic, the
+//! The paper's Eqs. 19–22 against their own algebra (docs/theory.md §2.4, §4.2): the exact cubic, the
 //! fixed-point iteration and the dimensional g/f/h forms must agree. They are *not* compared with
-//! a simulation (spec §4.2: they drop terms of leading order).
+//! a simulation (docs/theory.md §4.2: they drop terms of leading order).
 
 use crate::common::*;
 use std::f64::consts::PI;
@@ -25,7 +25,7 @@ fn check_forms(case: &Case, s: &PaperSolution) {
     assert!(rel(omega_squared_eq20_dimensional(case, s.g), s.omega * s.omega).abs() < ALGEBRA_TOL);
     assert!(rel(sideslip_ratio_eq21_dimensional(case, s.h), s.g).abs() < ALGEBRA_TOL);
     assert!(rel(yaw_ratio_eq22_dimensional(case, s.g, s.amplitude, s.omega), s.h).abs() < ALGEBRA_TOL);
-    // ρ = L̄_r/N̄_r = h cos α_s (spec FLAG 19).
+    // ρ = L̄_r/N̄_r = h cos α_s (docs/theory.md §1.3).
     let k = InertiaFactors::from_case(case);
     let cubic = CubicInOmega::new(&b).unwrap();
     assert!(rel(k.h * case.flight.alpha_s.cos(), cubic.rho).abs() < ALGEBRA_TOL);

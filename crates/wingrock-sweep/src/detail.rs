@@ -1,4 +1,4 @@
-//! The pictures behind one limit cycle (paper Figs. 3–4, spec §5.8–5.9): the $C_l$–φ loop
+//! The pictures behind one limit cycle (paper Figs. 3–4, docs/theory.md §5.8–5.9): the $C_l$–φ loop
 //! from the theory and from the simulated cycle, the time history, and the phase portrait with
 //! the average ellipse of Eq. 23.
 //!
@@ -192,7 +192,7 @@ pub struct CycleDetailParts {
 }
 
 /// The 3-DOF theory loop along $\varphi = A\cos\theta$, $\beta = GA\cos(\theta + \epsilon)$,
-/// $\psi = HA\cos(\theta + \delta)$ (spec §2.5 mode shapes), with the trapezoidal net work.
+/// $\psi = HA\cos(\theta + \delta)$ (docs/theory.md §2.5 mode shapes), with the trapezoidal net work.
 fn three_dof_loop(rm: &RollingMoment, c: &LimitCycle, n: usize) -> RollLoop {
     let a = c.amplitude;
     let mut phi = Vec::with_capacity(n);

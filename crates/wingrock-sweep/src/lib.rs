@@ -1,9 +1,9 @@
 //! # wingrock-sweep
 //!
 //! Wing rock across angle of attack, configurations and flight conditions, in parallel: the
-//! paper's outer aero–dynamics iteration (Hsu & Lan 1985, Eqs. 23–26, spec §3) at every point,
-//! the onset α of each series (spec §5.2), and the pictures behind chosen cycles (Figs. 3–4 and
-//! the phase portrait with the average ellipse of Eq. 23, spec §5.8–5.9).
+//! paper's outer aero–dynamics iteration (Hsu & Lan 1985, Eqs. 23–26, docs/theory.md §3) at every point,
+//! the onset α of each series (docs/theory.md §5.2), and the pictures behind chosen cycles (Figs. 3–4 and
+//! the phase portrait with the average ellipse of Eq. 23, docs/theory.md §5.8–5.9).
 //!
 //! * [`spec`]: what to sweep ([`SweepSpec`]: [`Configuration`]s × [`FlightPoint`]s × α) and
 //!   how ([`SweepOptions`]);

@@ -28,7 +28,7 @@ pub struct AlphaPoint {
     pub flight: usize,
     /// Angle of attack, rad.
     pub alpha: f64,
-    /// The outer iteration (spec §3): outcome and history.
+    /// The outer iteration (docs/theory.md §3): outcome and history.
     pub iteration: OuterIteration,
     /// The zero-amplitude derivatives at α (the onset indicator's).
     pub linear: LinearDerivatives,

@@ -16,7 +16,7 @@ use wingrock_sweep::{
     SweepResult, SweepSpec, run,
 };
 
-/// The spec §4.1 80° delta free-to-roll model (ft, slug, s).
+/// The docs/theory.md §4.1 80° delta free-to-roll model (ft, slug, s).
 const SPAN: f64 = 0.35265;
 const AREA: f64 = 0.17633;
 const IXX: f64 = 2.7e-4;
@@ -112,7 +112,7 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
         assert_eq!(p.alpha, a, "input order kept");
         let c = p.cycle().expect("a converged cycle");
         let (amplitude, omega) = eq9(a, 0.05);
-        // R3 is exact for the Eq. 3 model (spec §3): the converged cycle is Eq. 9 to rounding.
+        // R3 is exact for the Eq. 3 model (docs/theory.md §3): the converged cycle is Eq. 9 to rounding.
         assert_relative_eq!(c.amplitude, amplitude, max_relative = 1e-10);
         assert_relative_eq!(c.omega, omega, max_relative = 1e-10);
         assert!(c.stable);
@@ -233,7 +233,7 @@ fn cycle_detail_loops_and_ellipse() {
         "{}",
         d.theory_loop.net_work
     );
-    // The simulated cycle (ε = L_p0/Ω ≈ 0.02) is Eq. 9 to 0.05 % (spec §4.1 table).
+    // The simulated cycle (ε = L_p0/Ω ≈ 0.02) is Eq. 9 to 0.05 % (docs/theory.md §4.1 table).
     assert!((d.simulation.amplitude_first_harmonic / a - 1.0).abs() < 5e-4);
     let sim = d.simulated_loop.as_ref().expect("a full simulated cycle");
     // A periodic orbit does no net work; the trapezoidal sum over 200 samples per period errs by
@@ -311,7 +311,7 @@ fn three_dof_flying_wing_matches_predict() {
         c.amplitude.to_degrees()
     );
     let d = &r.details[0];
-    // HB1 matches the 3-DOF simulation to 1 % in amplitude (spec §4.2).
+    // HB1 matches the 3-DOF simulation to 1 % in amplitude (docs/theory.md §4.2).
     assert!((d.simulation.amplitude_first_harmonic / c.amplitude - 1.0).abs() < 0.01);
     assert!(d.simulated_loop.is_some());
 }
