@@ -1,4 +1,4 @@
-//! Vortex-lattice benchmarks (issue 3): influence-matrix assembly, factorisation, one state
+//! Vortex-lattice benchmarks: influence-matrix assembly, factorisation, one state
 //! (solve plus loads), and the full derivative set at one and at ten angles of attack, on the
 //! 80° delta at 20 × 12 (480 vortices) and 40 × 24 (1920 vortices) per semispan.
 //!

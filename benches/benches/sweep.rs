@@ -1,4 +1,4 @@
-//! Sweep benchmarks (issue 5): the whole 80° delta sweep (1-DOF, α from 15 to 45 deg step 1,
+//! Sweep benchmarks: the whole 80° delta sweep (1-DOF, α from 15 to 45 deg step 1,
 //! outer iteration, default 40 × 24 lattice, vortex lift on), split into the aerodynamic model
 //! build (assembly, LU, unit solutions) and the points (outer iteration, linear derivatives,
 //! onset search) on the built model; its growth with the α count and with the lattice; and a

@@ -1,4 +1,4 @@
-//! Vortex-lift benchmarks (issue 4) on the 80° delta at 40 × 24 per semispan (1920 vortices):
+//! Vortex-lift benchmarks on the 80° delta at 40 × 24 per semispan (1920 vortices):
 //! building the model (lattice, influence matrix factored once, unit solutions, load and suction
 //! tables), one nonlinear state, one full average-condition derivative set (R1 with the yaw-rate
 //! derivatives: 8 states), and the same for 31 α values. The factored model is shared by all the

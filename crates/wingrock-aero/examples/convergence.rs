@@ -52,7 +52,7 @@ fn main() -> Result<(), AeroError> {
         (
             Spacing::Cosine,
             Spacing::Cosine,
-            "cosine in both directions (the issue's example)",
+            "cosine in both directions (the documented example)",
         ),
     ] {
         println!("\n80-deg delta, {label}, moment reference 0.6 c_r\n");

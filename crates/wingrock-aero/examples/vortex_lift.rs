@@ -1,4 +1,4 @@
-//! The vortex-lift findings of issue 4: Polhamus' constants and C_L(α) against TN D-3767 Fig. 12,
+//! The vortex-lift findings: Polhamus' constants and C_L(α) against TN D-3767 Fig. 12,
 //! the nonlinear lateral derivatives of the 80° and 76° deltas with each effect on and off, the
 //! candidate mechanisms of negative roll damping, and the lattice sensitivity.
 //!

@@ -1,4 +1,4 @@
-//! Empirical vortex-breakdown position of sharp-edged flat delta wings (issue 4).
+//! Empirical vortex-breakdown position of sharp-edged flat delta wings.
 //!
 //! The model is a table, and every number in it is empirical:
 //!
@@ -16,7 +16,7 @@
 //!    (x/c_r = 1, 0.7, 0.5, 0.3, 0.15 at 0, 5, 10, 20, 30° past $\alpha_{TE}$), assumed to hold for
 //!    every sweep. This shape assumption is ours.
 //!
-//! **Per side** (the issue's "effective sweep and local incidence"): in sideslip β > 0 (wind from
+//! **Per side** (an effective sweep and a local incidence for each leading edge): in sideslip β > 0 (wind from
 //! the right) the right (windward) leading edge has the effective sweep $\Lambda - \beta$ and the
 //! left one $\Lambda + \beta$; a roll rate $\bar p$ adds $\pm\arctan(2\bar p\,\xi)$ to the local
 //! incidence, with $\xi = y/(b/2)$ the spanwise station where it is evaluated (default ½, the mid

@@ -67,7 +67,7 @@ pub use wingrock_model::{
     tabulated,
 };
 
-// Vortex lift and nonlinear lateral aerodynamics (issue 4): suction → vortex lift → breakdown →
+// Vortex lift and nonlinear lateral aerodynamics: suction → vortex lift → breakdown →
 // the nonlinear oracle.
 pub mod breakdown;
 pub mod nonlinear;

@@ -1,5 +1,5 @@
 //! The nonlinear vortex-lattice aerodynamic model: potential flow plus Polhamus vortex lift,
-//! asymmetric in sideslip and roll, with vortex breakdown (issue 4).
+//! asymmetric in sideslip and roll, with vortex breakdown.
 //!
 //! [`VortexLatticeOracle`] is built once per geometry: lattice, influence matrix (LU-factored
 //! once), unit solutions, load table ([`AeroModel`]) and suction tables ([`SuctionModel`]). A state
@@ -198,7 +198,7 @@ pub struct VortexLatticeOracle {
     options: NonlinearOptions,
 }
 
-/// The same name, as the issue calls it.
+/// Another name for [`VortexLatticeOracle`]: the nonlinear aerodynamic model.
 pub type NonlinearAero = VortexLatticeOracle;
 
 impl VortexLatticeOracle {

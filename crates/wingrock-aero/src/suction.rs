@@ -1,5 +1,5 @@
 //! Leading-edge and side-edge suction of the potential solution, per station and per side
-//! (issue 4; the input of Polhamus' suction analogy, [`crate::vortex_lift`]).
+//! (the input of Polhamus' suction analogy, [`crate::vortex_lift`]).
 //!
 //! **Method: Lamar's vortex-lattice suction analogy** (J. E. Lamar and B. B. Gloss, NASA TN D-7921,
 //! 1975; the lattice of R. J. Margason and J. E. Lamar, NASA TN D-6142, 1971). The thrust of each

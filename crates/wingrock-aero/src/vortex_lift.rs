@@ -1,4 +1,4 @@
-//! Polhamus' leading-edge-suction analogy, station by station and side by side (issue 4).
+//! Polhamus' leading-edge-suction analogy, station by station and side by side.
 //!
 //! E. C. Polhamus, "A concept of the vortex lift of sharp-edge delta wings based on a
 //! leading-edge-suction analogy", NASA TN D-3767, 1966: with the flow separated at a sharp
@@ -24,7 +24,8 @@
 //!   vortex cores sideways relative to the surface, by $-p h$ (body $y$). If the cores follow that
 //!   flow, they drift by $\Delta y(x) = -\frac{2\bar p}{b}\int_{apex}^{x} h\,dx'$ with
 //!   $h = \zeta\,s(x')$, $s$ the local semispan. Both cores move the same way, so the moment arm of
-//!   the vortex lift changes: this is the mechanism the issue names first. ζ is an input (no
+//!   the vortex lift changes, and with it the rolling moment, an effect of the roll rate on the
+//!   vortex positions that the potential lattice cannot give. ζ is an input (no
 //!   default): measured core heights of slender deltas are of order 0.2–0.4 of the local semispan
 //!   (e.g. the flow surveys reviewed by Nelson & Pelletier, Prog. Aerospace Sci. 39, 2003); the
 //!   findings report the sensitivity to it.

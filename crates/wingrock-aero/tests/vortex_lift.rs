@@ -1,4 +1,4 @@
-//! The vortex-lift model (issue 4): exact properties (vortex lift off is the potential solution,
+//! The vortex-lift model: exact properties (vortex lift off is the potential solution,
 //! symmetric states have no lateral loads, C_l odd in β and p̄, the suction adds up to C_X), the
 //! finite-difference recipe on the nonlinear oracle, and the C_L(α) regression against
 //! Polhamus' measured points.
@@ -194,7 +194,7 @@ fn the_recipe_runs_on_the_vortex_lattice_oracle() {
 /// Regression of C_L(α) for the A = 1 delta against the measured points of Polhamus, NASA TN
 /// D-3767 Fig. 12 (fixtures/polhamus_tnd3767_fig12_cl_vs_alpha.csv), α ≤ 20°.
 ///
-/// Tolerance 0.03, the issue's goal. Measured: largest error 0.0264 at 40 × 24
+/// Tolerance 0.03, the accuracy goal set for the vortex-lift model. Measured: largest error 0.0264 at 40 × 24
 /// (docs/validation/vortex-lift.md) and 0.0294 at the 20 × 12 lattice used here; the model is
 /// above the data from α ≈ 12° on, and coarsening the lattice raises C_L (by 0.004 at 18.5°
 /// from 40 × 24 to 20 × 12), so the bound holds for every lattice at least as fine as this one.

@@ -181,7 +181,7 @@ pub fn regime(model: &Eq5Roll) -> Result<BtRegime, AsymptoticError> {
 ///
 /// Requires $L_0 = 0$ and [`Kinematics::Paper`]. Errors:
 /// [`AsymptoticError::OmegaSquaredNotPositive`], [`AsymptoticError::AmplitudeNotPositive`]
-/// (with the §2.2 case), [`AsymptoticError::OffsetNotSupported`],
+/// (with the docs/theory.md §2.2 case), [`AsymptoticError::OffsetNotSupported`],
 /// [`AsymptoticError::KinematicsNotSupported`].
 pub fn amplitude(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     check_closed_form(model)?;
@@ -189,7 +189,7 @@ pub fn amplitude(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     positive_amplitude(-THREE_PI_OVER_FOUR * model.l_p0 / d, model.l_p0, d)
 }
 
-/// $A$ if it is finite and positive, else the §2.2 reason.
+/// $A$ if it is finite and positive, else the docs/theory.md §2.2 reason.
 fn positive_amplitude(a: f64, l_p0: f64, d: f64) -> Result<f64, AsymptoticError> {
     if a.is_finite() && a > 0.0 {
         Ok(a)
@@ -281,7 +281,7 @@ pub fn limit_cycle_from_case(case: &Case) -> Result<BtLimitCycle, AsymptoticErro
     limit_cycle(&Eq5Roll::from_case(case, Kinematics::Paper))
 }
 
-/// Spec §5.7: the sensitivities of the Eq. 9 amplitude to the derivatives,
+/// docs/theory.md §5.7: the sensitivities of the Eq. 9 amplitude to the derivatives,
 ///
 /// $$\frac{\partial A}{\partial C_{l_{p0}}} = \frac A{C_{l_{p0}}},\quad
 ///   \frac{\partial A}{\partial C_{l_{p\beta}}} = -\frac{As}{D_c},\quad

@@ -40,7 +40,7 @@ fn eq5(cl0: f64, cl_p0: f64, cl_pbeta: f64, cl_pp: f64) -> Eq5Roll {
 
 /// Closed form (Eqs. 7–9) against quadrature averaging, stable and unstable cycles.
 ///
-/// Spec §2.1 reports agreement "to 1e-9 rad (machine precision)". The error budget here: the
+/// docs/theory.md §2.1 reports agreement "to 1e-9 rad (machine precision)". The error budget here: the
 /// quadrature is exact to rounding (16 nodes per quarter, integrand piecewise trigonometric
 /// polynomial), Brent stops at 4 ulp, and the rounding noise δ of ȧ/a moves the root by
 /// δ/|d(ȧ/a)/da| = δ/(|L_p0|/(2A)); with δ ≈ 1e-16 (|L_p0| + |sL_pβ|A + |2ΩL_pp|A) that is
@@ -73,7 +73,7 @@ fn closed_form_equals_quadrature() {
         // ω² = −sL_β comes out of the ω² projection exactly up to quadrature rounding.
         assert!(rel(c.omega, bt.omega) < 1e-12);
         assert!(rel(c.period, bt.period) < 1e-12);
-        // Spec §2.1: "the slope equals −L_p0/2 to 1e-6".
+        // docs/theory.md §2.1: "the slope equals −L_p0/2 to 1e-6".
         assert!(rel(c.growth_rate, -0.5 * m.l_p0) < 1e-6);
         assert_eq!(c.stability, bt.stability);
         // Symmetric model: the equilibrium is exactly 0 and the mean balance stays at rounding.

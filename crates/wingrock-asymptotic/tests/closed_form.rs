@@ -1,5 +1,5 @@
 //! Eqs. 7–9 and the docs/theory.md §2.2 table: the printed numbers of docs/theory.md §4.1, the two forms of Eq. 9,
-//! the exact threshold amplitude, the four sign cases, the errors and the §5.7 sensitivities.
+//! the exact threshold amplitude, the four sign cases, the errors and the docs/theory.md §5.7 sensitivities.
 
 use crate::common::{delta80, delta80_with, rel};
 use std::f64::consts::PI;
@@ -14,7 +14,7 @@ fn model(case: &Case) -> Eq5Roll {
     Eq5Roll::from_case(case, Kinematics::Paper)
 }
 
-/// Spec §4.1 prints Ω = 5.8493 rad/s, P = 1.0742 s, A = 0.61598 rad = 35.29°, ε = 0.021 and
+/// docs/theory.md §4.1 prints Ω = 5.8493 rad/s, P = 1.0742 s, A = 0.61598 rad = 35.29°, ε = 0.021 and
 /// the dimensional derivatives; each must round to the printed digits.
 #[test]
 fn spec_4_1_printed_values() {
@@ -36,7 +36,7 @@ fn spec_4_1_printed_values() {
     assert_eq!(regime(&m).unwrap(), BtRegime::SupercriticalWingRock);
 }
 
-/// Spec docs/theory.md §1.2: the dimensional and nondimensional forms of Eq. 9 differ only by the positive
+/// docs/theory.md §1.2: the dimensional and nondimensional forms of Eq. 9 differ only by the positive
 /// factor q̄Sb²/(2I_xxV), which cancels; they agree to rounding. Each side is a handful of
 /// products and one square root (≤ ~10 roundings), so 1e-14 relative (≈ 45 ulp) is a bound.
 #[test]
@@ -57,7 +57,7 @@ fn eq9_two_forms_agree() {
     }
 }
 
-/// Spec §4.1 unstable-cycle check: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 give
+/// docs/theory.md §4.1 unstable-cycle check: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 give
 /// A = (3π/4)(0.02)/(0.5·0.3) = π/10 exactly; only the rounding of a few operations (and of
 /// sin 30° = 0.49999999999999994) separates the computed value from π/10, hence 1e-12.
 #[test]
@@ -73,7 +73,7 @@ fn unstable_threshold_is_pi_over_ten() {
     assert_eq!(regime(&m).unwrap(), BtRegime::SubcriticalThreshold);
 }
 
-/// Spec §2.2 table: the signs of (L_p0, D) decide the case; only the two mixed-sign cases have
+/// docs/theory.md §2.2 table: the signs of (L_p0, D) decide the case; only the two mixed-sign cases have
 /// a limit cycle, and the error of the other two names the case and carries A, L_p0 and D.
 #[test]
 fn four_case_table() {
@@ -195,7 +195,7 @@ fn closed_form_domain() {
     ));
 }
 
-/// Spec §2.2: ȧ = (a/2)[L_p0 + (4a/3π)D] vanishes at A, is positive below and negative above
+/// docs/theory.md §2.2: ȧ = (a/2)[L_p0 + (4a/3π)D] vanishes at A, is positive below and negative above
 /// for the stable cycle, and its slope at A is −L_p0/2.
 #[test]
 fn amplitude_rate_root_and_slope() {
@@ -227,7 +227,7 @@ fn fd(case: &Case, set: fn(&mut Case, f64), x0: f64, h: f64) -> f64 {
     (eval(x0 + h) - eval(x0 - h)) / (2.0 * h)
 }
 
-/// Spec §5.7 sensitivities against central finite differences. The central difference has the
+/// docs/theory.md §5.7 sensitivities against central finite differences. The central difference has the
 /// error E(h) = c h² + O(h⁴); Richardson's FD(2h) − FD(h) = 3c h² estimates it, so the analytic
 /// value must lie within |FD(2h) − FD(h)| (three times the estimated truncation error) plus the
 /// rounding bound 4 ε_mach |A| / h of the difference quotient.

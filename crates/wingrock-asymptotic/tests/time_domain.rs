@@ -49,7 +49,7 @@ fn damping_mixes() -> [(&'static str, Eq5Roll); 3] {
     [("mixed", mixed), ("pure |beta|", pure_beta), ("pure |p|", pure_p)]
 }
 
-/// Spec §4.1 method: scale every damping derivative by λ, which leaves Eq. 9's A unchanged and
+/// docs/theory.md §4.1 method: scale every damping derivative by λ, which leaves Eq. 9's A unchanged and
 /// sets ε = λ ε₀.
 fn scaled(model: &Eq5Roll, epsilon: f64) -> Eq5Roll {
     let om = (-model.sin_alpha * model.l_beta).sqrt();
@@ -123,7 +123,7 @@ fn spec_case_by_simulation() {
     assert!(rel(runs[0].amplitude_first_harmonic, runs[1].amplitude_first_harmonic) < 1e-5);
 }
 
-/// Spec §4.1 unstable-cycle check (C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0, A = π/10): a start
+/// docs/theory.md §4.1 unstable-cycle check (C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0, A = π/10): a start
 /// at 0.9A decays and one at 1.1A grows (diverges), and the exact orbit is the unstable cycle
 /// at A within the ε tolerance.
 #[test]

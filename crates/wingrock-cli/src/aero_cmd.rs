@@ -1,5 +1,5 @@
 //! `wingrock aero CASE --alpha-deg A [--beta-deg B] [--pbar P] [--rbar R] [--potential] [--json]`:
-//! the coefficients of one state from the vortex-lattice model (issue 4).
+//! the coefficients of one state from the vortex-lattice model with vortex lift.
 //!
 //! The case file is the one of `wingrock derivatives` (`[geometry]`, `[lattice]`, optional
 //! `[flight] mach` and `[vortex_lift]` effects; `flight.alpha_deg` is not needed). Without

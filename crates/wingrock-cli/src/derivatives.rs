@@ -3,7 +3,7 @@
 //! Reads the `[geometry]`, `[lattice]` and `[flight]` tables of a case file (README "Case files",
 //! docs/aero-model.md), builds the vortex-lattice model once and evaluates the derivative set at
 //! every requested angle of attack. The analytic potential-flow derivatives are always reported
-//! (`body`, `stability`); without `--potential` the nonlinear model with vortex lift (issue 4)
+//! (`body`, `stability`); without `--potential` the nonlinear model with vortex lift
 //! adds the paper's derivatives at an average dynamic condition (docs/theory.md §3) and a table of each
 //! effect's contribution. The optional `[vortex_lift]` table sets that condition and the
 //! effects. The case-file keys and the JSON field names are a public contract. Degrees exist only

@@ -98,7 +98,7 @@ fn opts(cf: &CaseFile) -> PredictOptions {
 /// The core: closed forms, averaging and HB1 against the reference values of docs/theory.md §4 and the time domain.
 fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     let sim = SimOptions::default();
-    // Spec §4.1: Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s (printed to 5 digits; the
+    // docs/theory.md §4.1: Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s (printed to 5 digits; the
     // fixture's b = 0.35265 ft, S = 0.17633 ft² are the rounded 0.3527, 0.1763 of docs/theory.md §4.1 refined).
     let cf = case(DELTA80, "delta80_derivatives.toml")?;
     let c = cf.case_at(30.0).map_err(|e| e.0)?;
@@ -216,7 +216,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
         &sim,
     )
     .map_err(|e| e.to_string())?;
-    // Spec §4.2: HB1 within 1 % in amplitude and 0.1 % in period of the 3-DOF simulation.
+    // docs/theory.md §4.2: HB1 within 1 % in amplitude and 0.1 % in period of the 3-DOF simulation.
     rows.push(judged(
         "3-DOF HB1 amplitude against simulation",
         "flying_wing_3dof.toml",
@@ -491,10 +491,16 @@ fn document(path: &Path, generated: &str) -> Result<String, String> {
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_default();
         doc.push_str(&format!("\n<!-- included from docs/validation/{name} -->\n\n"));
-        doc.push_str(text.trim_end());
+        doc.push_str(&relink(text.trim_end()));
         doc.push('\n');
     }
     Ok(doc)
+}
+
+/// The links of an included section, from its own directory (`docs/validation/`, so that the
+/// section reads right on its own) to the generated file's (`docs/`): `](../x` becomes `](x`.
+fn relink(section: &str) -> String {
+    section.replace("](../", "](")
 }
 
 /// `wingrock validate`.

@@ -1,4 +1,4 @@
-//! `wingrock aero`: the coefficients of one state as one JSON object (issue 4).
+//! `wingrock aero`: the coefficients of one state as one JSON object.
 
 use crate::support::{fixture, num, run, run_json, temp_case};
 

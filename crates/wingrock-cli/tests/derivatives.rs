@@ -1,8 +1,9 @@
-//! `wingrock derivatives` on the planform fixtures and the issue-3 contract case.
+//! `wingrock derivatives` on the planform fixtures and the documented delta case.
 
 use crate::support::{fixture, num, run, run_json, temp_case};
 
-/// The delta case of issue 3, exactly as written there: the contract.
+/// The 80° delta case of the `derivatives` case-file contract (docs/aero-model.md shows the same
+/// keys): the contract.
 const ISSUE_CASE: &str = r#"name = "80-deg flat delta"
 units = "US"
 [geometry]
@@ -32,7 +33,7 @@ fn derivatives_json(args: &[&str]) -> Vec<serde_json::Value> {
 
 /// The contract case runs as written: one object per alpha of the file, every key present, the
 /// reference values of the 80° delta ($S = c_r^2/\tan 80°$, $b = 2c_r/\tan 80°$, $\bar c = 2c_r/3$)
-/// and `"vortex_lift": true` (issue 4: the vortex lift is the default).
+/// and `"vortex_lift": true` (the vortex lift is the default).
 #[test]
 fn issue_delta_case_works_as_written() {
     let path = temp_case("issue3_delta", ISSUE_CASE);
@@ -41,7 +42,7 @@ fn issue_delta_case_works_as_written() {
     let t = 80f64.to_radians().tan();
     for (r, alpha) in arr.iter().zip([0.0, 10.0, 20.0]) {
         assert_eq!(num(r, "alpha_deg"), alpha);
-        // issue 4: without --potential the vortex lift is included
+        // without --potential the vortex lift is included
         assert_eq!(r["vortex_lift"], true);
         for axes in ["body", "stability"] {
             for k in KEYS {
@@ -192,7 +193,7 @@ fn bad_cases_name_the_problem() {
     }
 }
 
-/// Without `--potential` the JSON carries the nonlinear model (issue 4): the vortex lift raises
+/// Without `--potential` the JSON carries the nonlinear model: the vortex lift raises
 /// C_L above the potential value (Polhamus), the average condition of `[vortex_lift]` is echoed,
 /// the effect ladder starts with the potential solution (whose C_L is the potential one) and
 /// ends with the case's options (the reported derivatives), and below breakdown the roll is

@@ -54,7 +54,7 @@ fn si_case_gives_the_same_answers_as_us() {
     }
 }
 
-/// Spec §4.1: C_lp0 = -0.02, C_lpbeta = +0.3, C_lpp = 0 gives an unstable cycle at exactly
+/// docs/theory.md §4.1: C_lp0 = -0.02, C_lpbeta = +0.3, C_lpp = 0 gives an unstable cycle at exactly
 /// A = pi/10 rad (Eq. 9: -(3 pi/4)(-0.02)/(0.5 * 0.3)); only round-off separates them.
 #[test]
 fn threshold_case_is_an_unstable_cycle_at_pi_over_10() {

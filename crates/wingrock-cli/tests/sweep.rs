@@ -33,7 +33,7 @@ fn table_sweep_onset_and_summary() {
     let rows = v.as_array().unwrap();
     assert_eq!(rows.len(), 26, "alpha 15..40 step 1");
     let at30 = rows.iter().find(|r| num(r, "alpha_deg") == 30.0).unwrap();
-    // At 30 deg the table holds the docs/theory.md §4.1 set: A = 35.293 deg (spec: 0.61598 rad).
+    // At 30 deg the table holds the docs/theory.md §4.1 set: A = 35.293 deg (0.61598 rad).
     assert!((num(at30, "amplitude_rad") - 0.61598).abs() < 5e-5);
     for r in rows.iter().filter(|r| num(r, "alpha_deg") <= 20.0) {
         assert_eq!(r["status"], "no_limit_cycle");

@@ -14,7 +14,7 @@
 //! | $Y_0, Y_\beta$ | $\bar q S C_{Y_{0,\beta}}/(m V)$ | s⁻¹ |
 //! | $Y_p, Y_r$ | $\bar q S b C_{Y_{p,r}}/(2 m V^2)$ | 1 |
 //!
-//! (Spec §1.1; docs/theory.md §1.1: $Y_r$ uses $C_{Y_r}$.)
+//! (docs/theory.md §1.1: $Y_r$ uses $C_{Y_r}$.)
 
 use crate::types::Case;
 use serde::{Deserialize, Serialize};

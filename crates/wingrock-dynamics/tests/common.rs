@@ -35,7 +35,7 @@ pub fn delta80_unstable() -> Case {
     c
 }
 
-/// The §4.1 case made 3-DOF without coupling: Ȳ_p = sin α_s, Ȳ_β = Ȳ_r = Ȳ_φ = 0 (C_Yr chosen
+/// The docs/theory.md §4.1 case made 3-DOF without coupling: Ȳ_p = sin α_s, Ȳ_β = Ȳ_r = Ȳ_φ = 0 (C_Yr chosen
 /// so that Y_r = cos α_s; g = 0), I_xz = 0 and no yawing moments, so that a start with
 /// β = φ sin α_s keeps β ≡ φ sin α_s and Eq. 13 is Eq. 5 exactly.
 pub fn delta80_uncoupled_3dof() -> Case {

@@ -137,7 +137,7 @@ fn eq15_barred_derivatives_match_hand_evaluation() {
     assert!(rel(bar.y_phi, c.flight.gravity / c.flight.speed * c.flight.theta.cos()) <= ROUND_OFF);
 }
 
-/// Spec §1.3 under Eq. 19: P_X = L̄_X − ρN̄_X = (Ī q̄Sb²/(2V I_xx))(g C_lX + f C_nX), with
+/// docs/theory.md §1.3 under Eq. 19: P_X = L̄_X − ρN̄_X = (Ī q̄Sb²/(2V I_xx))(g C_lX + f C_nX), with
 /// ρ = L̄_r/N̄_r and an extra b/2V for X = pp. Both sides involve cancellation between terms of
 /// similar size (ρN̄_X is comparable to L̄_X), so a looser 1e-10 than plain round-off.
 #[test]

@@ -100,7 +100,7 @@ fn linear_negative_roll_damping_diverges() {
     assert_eq!((r.verdict, r.cycles), (Verdict::Diverges, 0));
 }
 
-/// Spec §4.1: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 has an unstable cycle at A = π/10
+/// docs/theory.md §4.1: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 has an unstable cycle at A = π/10
 /// (first order; exact for the averaged equation). Here ε = |L_p0|/Ω = 0.008 < 0.01, so the
 /// ε = 0.01 row of docs/theory.md §4.1 for "pure |β|" bounds the exact cycle's departure from theory:
 /// amplitude 0.0000 % (< 5e-7, half the last printed digit), period 0.0002 % (< 2.5e-6).
@@ -132,7 +132,7 @@ fn unstable_cycle_threshold() {
     assert_eq!(above.verdict, Verdict::Diverges);
 }
 
-/// The §4.1 wing-rock cycle: shooting against long simulations from both sides.
+/// The docs/theory.md §4.1 wing-rock cycle: shooting against long simulations from both sides.
 #[test]
 fn stable_cycle_shooting_matches_simulation() {
     let m = model(&delta80());

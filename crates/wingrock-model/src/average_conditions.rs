@@ -54,7 +54,7 @@ pub const DEFAULT_LIMIT_STEP: f64 = 1e-4;
 pub enum Reading {
     /// R1: $C_{l_{p0}} = C_{l_{pt}}(0, \bar p_{ave})$, the zero-sideslip damping at the average
     /// rate (docs/theory.md §3). Reproduces the paper's figures; its fixed point is about 2% below Eq. 9
-    /// for the §4.1 wing.
+    /// for the docs/theory.md §4.1 wing.
     #[default]
     Paper,
     /// R3: $C_{l_{p0}} = C_{l_{pt}}(0, 0)$, the damping at zero amplitude. Exact for the Eq. 3

@@ -9,7 +9,7 @@
 //! * [`oracle`]: [`AeroState`], [`Coefficients`] and the [`AerodynamicModel`] trait;
 //! * [`average_conditions`]: the paper's finite-difference recipe for the nonlinear
 //!   derivatives at the *average dynamic conditions* (Hsu & Lan 1985, Eqs. 23–26;
-//!   `docs/theory.md` §3), and the zero-amplitude (linear) derivatives;
+//!   docs/theory.md §3), and the zero-amplitude (linear) derivatives;
 //! * [`tabulated`]: models from user data: [`PolynomialAero`] (the paper's Eqs. 2–3 with
 //!   derivatives tabulated against α) and [`GriddedAero`] (coefficients on an
 //!   $(\alpha, \beta, \bar p)$ grid). They live here, beside the trait, because they need no

@@ -1,5 +1,5 @@
 //! The aerodynamic oracle: the one interface through which the dynamics and the solver see
-//! aerodynamics (issue 4). Anything that gives body-axis coefficients at a state (α, β, p̄, r̄)
+//! aerodynamics. Anything that gives body-axis coefficients at a state (α, β, p̄, r̄)
 //! implements [`AerodynamicModel`]: the vortex-lattice model with vortex lift, user tables or
 //! polynomials of measured data.
 //!

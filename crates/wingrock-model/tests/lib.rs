@@ -2,3 +2,4 @@
 
 mod dependency_rules;
 mod interface;
+mod self_contained_docs;

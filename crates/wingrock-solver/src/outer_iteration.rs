@@ -95,7 +95,7 @@ pub struct OuterIterationOptions {
 }
 
 impl Default for OuterIterationOptions {
-    /// Spec §3: 1-DOF, R1, sin α_s, β_ave = 10°, 1e-6 rad + 1e-6 relative, 50 iterations,
+    /// docs/theory.md §3: 1-DOF, R1, sin α_s, β_ave = 10°, 1e-6 rad + 1e-6 relative, 50 iterations,
     /// $\omega_r = 0.5$.
     fn default() -> Self {
         Self {

@@ -140,7 +140,7 @@ fn predict_reproduces_spec_4_1() {
 
 #[test]
 fn threshold_cycle_is_unstable_and_exact() {
-    // Spec §4.1: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 give an unstable cycle at A = π/10.
+    // docs/theory.md §4.1: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 give an unstable cycle at A = π/10.
     let mut case = delta80_1dof();
     case.derivatives.cl_p0 = -0.02;
     case.derivatives.cl_pbeta = 0.3;
@@ -165,7 +165,7 @@ fn decay_case_reports_a_not_positive() {
     assert!(reason.to_string().starts_with("A <= 0 (A = -"), "{reason}");
 }
 
-/// Spec §4.1: first-order averaging against the exact limit cycle of Eq. 5 is within 0.05% in
+/// docs/theory.md §4.1: first-order averaging against the exact limit cycle of Eq. 5 is within 0.05% in
 /// amplitude and period for ε = L_p0/Ω ≤ 0.1 (here ε ≈ 0.02). (That bound is for Eq. 5's
 /// linear stiffness; the exact kinematics add a softening stiffness, whose second-order error
 /// the bound does not cover, so that case is checked against the averaging code itself.)

@@ -67,7 +67,7 @@ fn hb1_amplitude_vanishes_at_the_linear_crossing() {
     }
     assert!(matches!(hb1(mu_c - 1e-3), Outcome::NoLimitCycle { .. }));
 
-    // The amplitude is linear in μ − μ_c near a Hopf point of these |·| nonlinearities (spec
+    // The amplitude is linear in μ − μ_c near a Hopf point of these |·| nonlinearities (docs/theory.md
     // §5.2, not a square root): A ≈ a₁δ + a₂δ². The secant through the two points hits zero at
     // μ_c − a₂δ₁δ₂/a₁; with |a₂/a₁| of the order of the inverse parameter range (≲ 10 here)
     // and δ₁δ₂ = 2e-6 that is below 2e-5.

@@ -11,7 +11,7 @@ use wingrock_solver::{Criticality, Dof, OnsetCriterion, OnsetOptions, SolverErro
 
 const DEG: f64 = PI / 180.0;
 
-/// The §4.1 derivatives with C_lp0 linear in α through `rows` (α deg, C_lp0).
+/// The docs/theory.md §4.1 derivatives with C_lp0 linear in α through `rows` (α deg, C_lp0).
 fn roll_damping_oracle(rows: &[(f64, f64)], cl_pbeta: f64, cl_pp: f64) -> (Case, PolynomialAero) {
     let case = delta80_1dof();
     let rows: Vec<(f64, Derivatives)> = rows

@@ -56,7 +56,7 @@ fn converged(r: &wingrock_solver::OuterIteration) -> (f64, usize) {
     }
 }
 
-/// Rounding bound on the relative amplitude error of the recipe for the §4.1 set: the
+/// Rounding bound on the relative amplitude error of the recipe for the docs/theory.md §4.1 set: the
 /// zero-rate limits have an error ≤ 16ε/h (h = 1e-4, |C_l| < 1; see wingrock-aero's
 /// average_conditions), entering A through C_lp0 (relative 1/|C_lp0|) and C_lpβ (divided by
 /// β_ave ≈ 0.15, weighted by s/|D_c|).

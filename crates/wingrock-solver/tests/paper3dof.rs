@@ -8,7 +8,7 @@ use wingrock_dynamics::{BarredDerivatives, Case, MomentDerivatives};
 use wingrock_solver::paper3dof::*;
 use wingrock_solver::{NoLimitCycleReason, cubic_solutions, fixed_point};
 
-/// Spec §4.2: the cubic, the fixed point and the g/f/h forms agree to 1e-10.
+/// docs/theory.md §4.2: the cubic, the fixed point and the g/f/h forms agree to 1e-10.
 const ALGEBRA_TOL: f64 = 1e-10;
 
 /// Every form of Eqs. 19–22 at one cubic root.
@@ -41,7 +41,7 @@ fn cubic_fixed_point_and_gfh_forms_agree_on_the_constructed_sets() {
         let r = roots[0];
         check_forms(&case, &r);
         let fp = fixed_point(&b, case.flight.alpha_s.sin(), FIXED_POINT_MAX_ITERATIONS).expect("converges");
-        // Spec §2.4: 6–9 iterations in every case tested; allow a generous cap but require it
+        // docs/theory.md §2.4: 6–9 iterations in every case tested; allow a generous cap but require it
         // to be an actual iteration.
         assert!(fp.iterations >= 2 && fp.iterations < 60, "{} iterations", fp.iterations);
         for (x, y) in [

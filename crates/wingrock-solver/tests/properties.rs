@@ -7,12 +7,14 @@
 
 use crate::common::*;
 use proptest::prelude::*;
-use wingrock_dynamics::{BarredDerivatives, Case, Kinematics, ThreeDof};
+use std::f64::consts::PI;
+use wingrock_asymptotic::closed_form;
+use wingrock_dynamics::{BarredDerivatives, Case, Eq5Roll, Kinematics, MassProperties, ThreeDof};
 use wingrock_solver::harmonic_balance::HarmonicBalanceOptions;
 use wingrock_solver::paper3dof::FIXED_POINT_MAX_ITERATIONS;
 use wingrock_solver::{Dof, LimitCycle, Method, PredictOptions, cubic_solutions, fixed_point, predict};
 
-/// Spec §4.2: the paper's forms agree to 1e-10; the cubic's residual is at that level too.
+/// docs/theory.md §4.2: the paper's forms agree to 1e-10; the cubic's residual is at that level too.
 const ALGEBRA_TOL: f64 = 1e-10;
 
 /// HB1 converges to a scaled residual of 1e-12 (scale |L̄_β| ≈ ω²/G, G ≳ 0.3 here); the
@@ -58,8 +60,84 @@ fn check_cycle(c: &LimitCycle) {
     assert!(c.residual.is_finite());
 }
 
+/// A 3-DOF case that is the 1-DOF Eq. 5 in disguise: no side force, no gravity, no yaw
+/// moments but yaw damping, $I_{xz} = 0$. Eq. 12 then gives $\beta = \varphi\sin\alpha_s$
+/// exactly and the yaw stays at rest, so Eqs. 19–22 reduce to Eq. 9 at $G = \sin\alpha_s$,
+/// $H = 0$ (docs/theory.md §2.4, last line) and HB1's roll balance is the averaged Eq. 5
+/// (§2.5 with $b = \sin\alpha_s$, $s = 0$).
+///
+/// The roll damping is chosen so that Eq. 9 gives `amplitude`:
+/// $C_{l_{p0}} = -(4/3\pi)A\,D_c$ with $D_c = sC_{l_{p\beta}} + (\Omega b/V)C_{l_{pp}} < 0$ and
+/// Ω from Eq. 7 (which does not involve the damping). $C_{l_{p0}} > 0$ and $D_c < 0$ is the
+/// supercritical row of the docs/theory.md §2.2 table: one stable cycle, at that amplitude.
+fn disguised_one_dof(
+    cl_beta: f64,
+    cl_pbeta: f64,
+    cl_pp: f64,
+    alpha_deg: f64,
+    speed_factor: f64,
+    amplitude: f64,
+) -> Case {
+    let mut c = delta80_1dof();
+    c.mass = MassProperties {
+        mass: 0.05,
+        ixx: 2.7e-4,
+        izz: 1.0e-3,
+        ixz: 0.0,
+    };
+    c.flight.gravity = 0.0;
+    c.flight.speed *= speed_factor;
+    c.flight.alpha_s = alpha_deg.to_radians();
+    c.flight.theta = c.flight.alpha_s;
+    let d = &mut c.derivatives;
+    (d.cl_beta, d.cl_pbeta, d.cl_pp, d.cn_r) = (cl_beta, cl_pbeta, cl_pp, -0.3);
+    let q = 0.5 * c.flight.density * c.flight.speed.powi(2);
+    let s = c.flight.alpha_s.sin();
+    let omega = (-q * c.reference.area * c.reference.span * s * cl_beta / c.mass.ixx).sqrt();
+    let d_c = s * cl_pbeta + omega * c.reference.span / c.flight.speed * cl_pp;
+    c.derivatives.cl_p0 = -4.0 / (3.0 * PI) * amplitude * d_c;
+    c
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// On the region where the 3-DOF model is Eq. 5 (see [`disguised_one_dof`]), theory
+    /// guarantees exactly one real, positive, stable cycle at the Eq. 9 amplitude: both 3-DOF
+    /// methods must return it, so an empty answer fails.
+    #[test]
+    fn three_dof_methods_find_the_guaranteed_cycle(
+        cl_beta in -0.2f64..-0.05,
+        cl_pbeta in -0.6f64..-0.1,
+        cl_pp in -2.0f64..-0.2,
+        alpha_deg in 15.0f64..45.0,
+        speed_factor in 0.6f64..1.6,
+        amplitude in 0.1f64..1.2,
+    ) {
+        let case = disguised_one_dof(cl_beta, cl_pbeta, cl_pp, alpha_deg, speed_factor, amplitude);
+        prop_assert!(case.validate_3dof().is_ok(), "{:?}", case.validate_3dof());
+        let roll = Eq5Roll::from_case(&case, Kinematics::Paper);
+        let omega = closed_form::omega(&roll).unwrap();
+        let epsilon = roll.l_p0 / omega;
+        // HB1's amplitude error is ~1e-12/(s ε) relative (Newton's scaled residual over the
+        // amplitude equation's slope, as in one_dof.rs); keep ε ≥ 0.005 so that 1e-8 below
+        // holds with a margin of ≥ 10 at s ≥ sin 15°.
+        prop_assume!(epsilon >= 0.005);
+
+        for method in [Method::Paper, Method::HarmonicBalance] {
+            let p = predict(&case, &PredictOptions { dof: Dof::Three, method, kinematics: Kinematics::Paper }).unwrap();
+            let cycles = p.outcome.cycles();
+            prop_assert_eq!(cycles.len(), 1, "{:?}: {:?}", method, p.outcome);
+            let c = &cycles[0];
+            check_cycle(c);
+            prop_assert!(c.stable, "{:?}: {:?}", method, c);
+            // The cubic's admissible root is Eq. 9 up to root-polishing rounding
+            // (ALGEBRA_TOL); HB1 up to its Newton tolerance (derived above).
+            let tol = if method == Method::Paper { ALGEBRA_TOL } else { 1e-8 };
+            prop_assert!(rel(c.amplitude, amplitude).abs() < tol, "{:?}: A = {} vs Eq. 9 {}", method, c.amplitude, amplitude);
+            prop_assert!(rel(c.omega, omega).abs() < tol, "{:?}: Ω = {} vs Eq. 7 {}", method, c.omega, omega);
+        }
+    }
 
     #[test]
     fn every_three_dof_cycle_is_admissible_and_consistent(

@@ -18,7 +18,7 @@ pub type SharedModel = Arc<dyn AerodynamicModel + Send + Sync>;
 #[derive(Clone)]
 pub enum AeroSource {
     /// A planform through the vortex lattice with the nonlinear effects of `nonlinear`
-    /// (Polhamus vortex lift, sideslip and rotary asymmetry, breakdown: issue 4,
+    /// (Polhamus vortex lift, sideslip and rotary asymmetry, breakdown,
     /// [`VortexLatticeOracle`]); [`NonlinearOptions::potential`] gives the potential solution.
     VortexLattice {
         /// The planform, fin and moment reference.
@@ -154,7 +154,7 @@ impl AeroSource {
 }
 
 /// The potential-flow vortex lattice as an [`AerodynamicModel`]: a thin adapter over
-/// [`AeroModel::loads`] until the vortex-lift model (issue 4) implements the trait itself.
+/// [`AeroModel::loads`], for the potential solution without the vortex-lift machinery.
 ///
 /// $C_L$ and $C_D$ are the stability-axis lift and induced drag; $C_Y$, $C_l$, $C_m$, $C_n$
 /// are body-axis coefficients (the trait's convention); the pitch rate is zero. The loads are

@@ -27,7 +27,7 @@ fn deg(a: &[f64]) -> Vec<f64> {
     a.iter().map(|x| x.to_radians()).collect()
 }
 
-/// The §4.1 derivative set, constant over α in [10°, 50°], as a user table.
+/// The docs/theory.md §4.1 derivative set, constant over α in [10°, 50°], as a user table.
 fn table_41(cl_p0: [f64; 2]) -> DerivativeTable {
     DerivativeTable {
         alpha: deg(&[10.0, 50.0]),
@@ -116,7 +116,7 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
         assert_relative_eq!(c.amplitude, amplitude, max_relative = 1e-10);
         assert_relative_eq!(c.omega, omega, max_relative = 1e-10);
         assert!(c.stable);
-        // Spec §3: R3 converges in 2 iterations for the Eq. 3 model.
+        // docs/theory.md §3: R3 converges in 2 iterations for the Eq. 3 model.
         assert_eq!(p.iteration.iterations(), 2);
     }
     let s = &r.series[0];
@@ -133,7 +133,7 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
 
 #[test]
 fn paper_reading_reaches_the_r1_fixed_point() {
-    // Spec §3: R1's fixed point for the synthetic oracle is
+    // docs/theory.md §3: R1's fixed point for the synthetic oracle is
     // A = -(3π/4) c0 / [s c1 + (1/2 + 3π/16)(Ωb/V) c2], 0.604371 rad at α = 30°.
     let r = run(&spec(table_41([0.05, 0.05]), &[30.0], Reading::Paper), &Silent).unwrap();
     let c = r.points[0].cycle().unwrap();
@@ -226,7 +226,7 @@ fn cycle_detail_loops_and_ellipse() {
     let r = run(&sp, &Silent).unwrap();
     let d = &r.details[0];
     let (a, omega) = eq9(30f64.to_radians(), 0.05);
-    // Spec §5.8: the net work vanishes at the Eq. 9 amplitude (quadrature exact to rounding).
+    // docs/theory.md §5.8: the net work vanishes at the Eq. 9 amplitude (quadrature exact to rounding).
     let scale: f64 = d.theory_loop.cl.iter().fold(0.0_f64, |m, c| m.max(c.abs())) * a;
     assert!(
         d.theory_loop.net_work.abs() < 1e-12 * scale,
