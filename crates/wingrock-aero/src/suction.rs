@@ -82,7 +82,7 @@ impl Side {
 pub struct LeadingEdgeStation {
     /// The semispan.
     pub side: Side,
-    /// Index of the strip in [`Lattice::strips`].
+    /// Index of the strip in [`Lattice::strips`](crate::lattice::Lattice::strips).
     pub strip: usize,
     /// Signed spanwise station of the strip middle.
     pub y: f64,

@@ -56,7 +56,8 @@ enum Command {
     },
     /// Stability derivatives of a planform from the vortex-lattice model, body and stability axes.
     Derivatives {
-        /// The case file (TOML) with [geometry] and [lattice] tables.
+        // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
+        #[arg(help = "The case file (TOML) with [geometry] and [lattice] tables")]
         case: PathBuf,
         /// Angle of attack, deg; repeat for several (default: the case's flight.alpha_deg).
         #[arg(long = "alpha-deg", allow_hyphen_values = true)]
@@ -71,11 +72,12 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
-    /// Wing rock across angle of attack (and the case's [sweep] speeds and configurations): the
-    /// paper's outer aero-dynamics iteration at every point, the onset alpha, the largest
-    /// amplitude, and plots.
+    // `about =` rather than a doc comment: rustdoc reads `[sweep]` as a link.
+    #[command(
+        about = "Wing rock across angle of attack (and the case's [sweep] speeds and configurations): the paper's outer aero-dynamics iteration at every point, the onset alpha, the largest amplitude, and plots"
+    )]
     Sweep {
-        /// The case file (TOML) with [geometry] or [derivatives].
+        #[arg(help = "The case file (TOML) with [geometry] or [derivatives]")]
         case: PathBuf,
         /// Write results.csv, results.json and SVG plots into this directory (created if needed).
         #[arg(long)]
@@ -90,7 +92,8 @@ enum Command {
     /// Run every fixture comparison and print the table of docs/validation.md.
     /// Body-axis coefficients at one state (alpha, beta, pbar, rbar) from the vortex-lattice model.
     Aero {
-        /// The case file (TOML) with [geometry] and [lattice] tables.
+        // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
+        #[arg(help = "The case file (TOML) with [geometry] and [lattice] tables")]
         case: PathBuf,
         /// Angle of attack, deg.
         #[arg(long = "alpha-deg", allow_hyphen_values = true)]

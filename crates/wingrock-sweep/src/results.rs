@@ -76,7 +76,7 @@ pub struct Series {
     /// Index into [`SweepResult::flights`].
     pub flight: usize,
     /// Every crossing of the small-amplitude damping on the sorted α grid
-    /// ([`wingrock_solver::onset_alpha`]); `None` with a note if it could not be searched.
+    /// ([`wingrock_solver::onset_alpha()`]); `None` with a note if it could not be searched.
     pub onset: Option<OnsetReport>,
     /// Why [`Self::onset`] is missing, or what limited it.
     pub onset_note: Option<String>,

@@ -2,6 +2,7 @@
 //! outer iteration under R3 reproduces Eq. 9 exactly), a damping that changes sign at a known
 //! α (the onset), and the potential-flow lattice (runs, no nonlinearity).
 
+use crate::first_harmonic;
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -9,7 +10,7 @@ use wingrock_aero::{
     DerivativeTable, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing,
     average_conditions::Reading,
 };
-use wingrock_dynamics::MassProperties;
+use wingrock_dynamics::{MassProperties, reference_cases};
 use wingrock_solver::{Criticality, Dof, Method, OuterIterationOptions};
 use wingrock_sweep::{
     AeroSource, Configuration, DetailSelection, FlightPoint, Pitch, Progress, Silent, SweepError, SweepOptions,
@@ -251,45 +252,54 @@ fn cycle_detail_loops_and_ellipse() {
 
 #[test]
 fn three_dof_flying_wing_matches_predict() {
-    // The fixtures/flying_wing_3dof.toml set at α = 25° (one table row), HB1, R3: the outer
-    // iteration is then a fixed point of predict's own HB1 root.
+    // The flying wing of `reference_cases` (fixtures/flying_wing_3dof.toml) as a one-row user
+    // table at α = 25°, HB1, R3: R3 returns the table's Eq. 2–3 derivatives exactly
+    // (docs/theory.md §3), so every outer iteration solves the same HB1 problem and the sweep's
+    // cycle is the HB1 root of the reference case itself.
+    let case = reference_cases::flying_wing_76_300fps();
+    let d = case.derivatives;
+    let one = |x: f64| Some(vec![x]);
     let table = DerivativeTable {
-        alpha: deg(&[25.0]),
-        cl_beta: Some(vec![-0.12]),
-        cl_p0: Some(vec![0.02]),
-        cl_pbeta: Some(vec![-0.3]),
-        cl_pp: Some(vec![-0.8]),
-        cl_r: Some(vec![0.15]),
-        cn_beta: Some(vec![0.1]),
-        cn_p0: Some(vec![-0.05]),
-        cn_pbeta: Some(vec![0.1]),
-        cn_pp: Some(vec![0.2]),
-        cn_r: Some(vec![-0.5]),
-        cy_beta: Some(vec![-0.8]),
-        cy_p: Some(vec![0.15]),
-        cy_r: Some(vec![0.4]),
+        alpha: vec![case.flight.alpha_s],
+        cl_beta: one(d.cl_beta),
+        cl_p0: one(d.cl_p0),
+        cl_pbeta: one(d.cl_pbeta),
+        cl_pp: one(d.cl_pp),
+        cl_r: one(d.cl_r),
+        cn_beta: one(d.cn_beta),
+        cn_p0: one(d.cn_p0),
+        cn_pbeta: one(d.cn_pbeta),
+        cn_pp: one(d.cn_pp),
+        cn_r: one(d.cn_r),
+        cy_beta: one(d.cy_beta),
+        cy_p: one(d.cy_p),
+        cy_r: one(d.cy_r),
         ..Default::default()
     };
+    assert!(
+        d.cl0 == 0.0 && d.cn0 == 0.0 && d.cy0 == 0.0,
+        "HB1 assumes the symmetric trim"
+    );
     let sp = SweepSpec {
         configurations: vec![Configuration {
             name: "flying wing".into(),
             aero: AeroSource::Polynomial {
                 table,
-                span: 10.0,
-                area: 100.0,
+                span: case.reference.span,
+                area: case.reference.area,
             },
-            mass: MassProperties {
-                mass: 283.0,
-                ixx: 917.0,
-                izz: 8870.0,
-                ixz: 150.0,
-            },
+            mass: case.mass,
         }],
         flights: vec![FlightPoint {
-            speed: 300.0,
-            ..flight()
+            name: "V = 300 ft/s".into(),
+            speed: case.flight.speed,
+            density: case.flight.density,
+            gravity: case.flight.gravity,
+            pitch: Pitch::FlightPath {
+                gamma: case.flight.theta - case.flight.alpha_s,
+            },
         }],
-        alphas: deg(&[25.0]),
+        alphas: vec![case.flight.alpha_s],
         options: SweepOptions {
             outer: OuterIterationOptions {
                 dof: Dof::Three,
@@ -304,12 +314,25 @@ fn three_dof_flying_wing_matches_predict() {
     };
     let r = run(&sp, &Silent).unwrap();
     let c = r.points[0].cycle().expect("a 3-DOF cycle");
-    // README: HB1 gives A = 42.853 deg for this wing (printed to 3 decimals).
+
+    // The expected cycle: HB1 solved in this test from the equations of docs/theory.md §2.5 and
+    // the nomenclature (first_harmonic.rs), by Newton from the paper's in-phase guess, not from
+    // the sweep's answer; it must be a root (scaled residual at rounding level).
+    let (x, res) = first_harmonic::hb1_by_hand(&case, first_harmonic::in_phase_start(&case, 0.5));
     assert!(
-        (c.amplitude.to_degrees() - 42.853).abs() < 5e-4,
-        "{}",
-        c.amplitude.to_degrees()
+        res < 1e-12,
+        "independent HB1 did not converge: residual {res}, x = {x:?}"
     );
+    // Tolerance: the solver's Newton stops at a scaled residual of 1e-12, and the R3
+    // derivatives carry the recipe's rounding, 16 ε_mach/h ≈ 4e-11 absolute with h = 1e-4, i.e.
+    // ≈ 2e-9 relative on C_lp0 = 0.02. The amplitude is set by the small net damping, whose
+    // relative error it inherits (A ∝ the net damping over the nonlinear one, Eq. 19): a few
+    // 1e-9. 1e-7 leaves a margin of more than 10; ω is not set by the damping and is tighter.
+    assert_relative_eq!(c.amplitude, x[1], max_relative = 1e-7);
+    assert_relative_eq!(c.omega, x[0], max_relative = 1e-8);
+    assert_relative_eq!(c.g, x[2].hypot(x[3]), max_relative = 1e-7);
+    assert_relative_eq!(c.h, x[4].hypot(x[5]), max_relative = 1e-7);
+
     let d = &r.details[0];
     // HB1 matches the 3-DOF simulation to 1 % in amplitude (docs/theory.md §4.2).
     assert!((d.simulation.amplitude_first_harmonic / c.amplitude - 1.0).abs() < 0.01);
