@@ -4,10 +4,7 @@
 use criterion::Criterion;
 use std::hint::black_box;
 use wingrock_asymptotic::{closed_form, limit_cycles};
-use wingrock_dynamics::{
-    BarredDerivatives, Case, Derivatives, Eq5Roll, FlightCondition, Kinematics, MassProperties, ReferenceGeometry,
-    SimOptions, periodic_orbit_roll, simulate_roll,
-};
+use wingrock_dynamics::{BarredDerivatives, Case, Eq5Roll, Kinematics, SimOptions, periodic_orbit_roll, simulate_roll};
 use wingrock_solver::{
     Dof, HarmonicBalance, HarmonicBalanceOptions, Method, ModePoint, PredictOptions, cubic_solutions, fixed_point,
     predict,
@@ -15,27 +12,7 @@ use wingrock_solver::{
 
 /// The docs/theory.md §4.1 80-deg delta free-to-roll case (fixtures/delta80_derivatives.toml).
 fn delta80() -> Case {
-    Case {
-        flight: FlightCondition {
-            speed: 50.0,
-            density: 0.002377,
-            alpha_s: 30f64.to_radians(),
-            theta: 30f64.to_radians(),
-            gravity: 32.174,
-        },
-        mass: MassProperties::roll_only(2.7e-4),
-        reference: ReferenceGeometry {
-            area: 0.17633,
-            span: 0.35265,
-        },
-        derivatives: Derivatives {
-            cl_beta: -0.10,
-            cl_p0: 0.05,
-            cl_pbeta: -0.30,
-            cl_pp: -1.0,
-            ..Derivatives::default()
-        },
-    }
+    wingrock_dynamics::reference_cases::delta80_spec_4_1()
 }
 
 /// The 3-DOF flying wing of fixtures/flying_wing_3dof.toml (representative).

@@ -1,35 +1,13 @@
 //! Shared fixtures: the 80° delta free-to-roll model of docs/theory.md §4.1.
 
-use std::f64::consts::PI;
-use wingrock_dynamics::{Case, Derivatives, FlightCondition, MassProperties, ReferenceGeometry};
+use wingrock_dynamics::Case;
 
-/// The docs/theory.md §4.1 case: c_r = 1 ft, b = 2 c_r tan 10°, S = c_r b/2, I_xx = 2.7e-4 slug ft²,
-/// V = 50 ft/s, ρ = 0.002377 slug/ft³, α_s = 30°, (C_lβ, C_lp0, C_lpβ, C_lpp) =
-/// (−0.10, +0.05, −0.30, −1.0). The exact geometry (not the rounded S = 0.1763, b = 0.3527 of
-/// the table) is what reproduces the printed A = 0.61598 rad.
+/// The docs/theory.md §4.1 case of `reference_cases`: c_r = 1 ft, b = 2 c_r tan 10°,
+/// S = c_r b/2, I_xx = 2.7e-4 slug ft², V = 50 ft/s, ρ = 0.002377 slug/ft³, α_s = 30°,
+/// (C_lβ, C_lp0, C_lpβ, C_lpp) = (−0.10, +0.05, −0.30, −1.0). The exact geometry (not the rounded
+/// S = 0.1763, b = 0.3527 of the table) is what reproduces the printed A = 0.61598 rad.
 pub fn delta80() -> Case {
-    let tan10 = (10.0 * PI / 180.0).tan();
-    Case {
-        flight: FlightCondition {
-            speed: 50.0,
-            density: 0.002377,
-            alpha_s: PI / 6.0,
-            theta: 0.0,
-            gravity: 32.174,
-        },
-        mass: MassProperties::roll_only(2.7e-4),
-        reference: ReferenceGeometry {
-            area: tan10,
-            span: 2.0 * tan10,
-        },
-        derivatives: Derivatives {
-            cl_beta: -0.10,
-            cl_p0: 0.05,
-            cl_pbeta: -0.30,
-            cl_pp: -1.0,
-            ..Derivatives::default()
-        },
-    }
+    wingrock_dynamics::reference_cases::delta80_spec_4_1()
 }
 
 /// [`delta80`] with other roll derivatives (C_l0, C_lβ, C_lp0, C_lpβ, C_lpp).

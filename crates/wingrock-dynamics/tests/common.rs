@@ -1,29 +1,11 @@
 //! Shared test cases and helpers.
 
-use wingrock_dynamics::{Case, Derivatives, FlightCondition, MassProperties, ReferenceGeometry};
+use wingrock_dynamics::{Case, MassProperties};
 
-/// The 80° delta free-to-roll model of docs/theory.md §4.1 (ft, slug, s): c_r = 1 ft, b = 2 c_r tan 10°,
-/// S = c_r b / 2, I_xx = 2.7e-4 slug ft², V = 50 ft/s, ρ = 0.002377 slug/ft³, α_s = 30°.
+/// The 80° delta free-to-roll model of docs/theory.md §4.1 (ft, slug, s), from
+/// [`wingrock_dynamics::reference_cases`].
 pub fn delta80() -> Case {
-    let span = 2.0 * 10f64.to_radians().tan();
-    Case {
-        flight: FlightCondition {
-            speed: 50.0,
-            density: 0.002377,
-            alpha_s: 30f64.to_radians(),
-            theta: 0.0,
-            gravity: 32.174,
-        },
-        mass: MassProperties::roll_only(2.7e-4),
-        reference: ReferenceGeometry { area: 0.5 * span, span },
-        derivatives: Derivatives {
-            cl_beta: -0.10,
-            cl_p0: 0.05,
-            cl_pbeta: -0.30,
-            cl_pp: -1.0,
-            ..Default::default()
-        },
-    }
+    wingrock_dynamics::reference_cases::delta80_spec_4_1()
 }
 
 /// The docs/theory.md §4.1 unstable-cycle case: C_lp0 = −0.02, C_lpβ = +0.3, C_lpp = 0 (A = π/10 exactly).

@@ -124,29 +124,10 @@ pub fn delta76_300fps_stable() -> Case {
     c
 }
 
-/// The 80° delta free-to-roll model of docs/theory.md §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad).
+/// The 80° delta free-to-roll model of docs/theory.md §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad),
+/// from [`wingrock_dynamics::reference_cases`].
 pub fn delta80_1dof() -> Case {
-    Case {
-        flight: FlightCondition {
-            speed: 50.0,
-            density: RHO_US,
-            alpha_s: 30f64.to_radians(),
-            theta: 30f64.to_radians(),
-            gravity: G_US,
-        },
-        mass: MassProperties::roll_only(2.7e-4),
-        reference: ReferenceGeometry {
-            area: 0.17633,
-            span: 0.35265,
-        },
-        derivatives: Derivatives {
-            cl_beta: -0.10,
-            cl_p0: 0.05,
-            cl_pbeta: -0.30,
-            cl_pp: -1.0,
-            ..Default::default()
-        },
-    }
+    wingrock_dynamics::reference_cases::delta80_spec_4_1()
 }
 
 /// Relative difference (a − b)/b.

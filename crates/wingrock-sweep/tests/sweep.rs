@@ -10,19 +10,32 @@ use wingrock_aero::{
     DerivativeTable, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing,
     average_conditions::Reading,
 };
-use wingrock_dynamics::{MassProperties, reference_cases};
+use wingrock_dynamics::{Case, MassProperties, reference_cases};
 use wingrock_solver::{Criticality, Dof, Method, OuterIterationOptions};
 use wingrock_sweep::{
     AeroSource, Configuration, DetailSelection, FlightPoint, Pitch, Progress, Silent, SweepError, SweepOptions,
     SweepResult, SweepSpec, run,
 };
 
-/// The docs/theory.md §4.1 80° delta free-to-roll model (ft, slug, s).
-const SPAN: f64 = 0.35265;
-const AREA: f64 = 0.17633;
-const IXX: f64 = 2.7e-4;
-const SPEED: f64 = 50.0;
-const RHO: f64 = 0.002377;
+/// The docs/theory.md §4.1 80° delta free-to-roll model (ft, slug, s) of `reference_cases`.
+fn delta80() -> Case {
+    reference_cases::delta80_spec_4_1()
+}
+fn span() -> f64 {
+    delta80().reference.span
+}
+fn area() -> f64 {
+    delta80().reference.area
+}
+fn ixx() -> f64 {
+    delta80().mass.ixx
+}
+fn speed() -> f64 {
+    delta80().flight.speed
+}
+fn rho() -> f64 {
+    delta80().flight.density
+}
 
 fn deg(a: &[f64]) -> Vec<f64> {
     a.iter().map(|x| x.to_radians()).collect()
@@ -43,8 +56,8 @@ fn table_41(cl_p0: [f64; 2]) -> DerivativeTable {
 fn flight() -> FlightPoint {
     FlightPoint {
         name: "V = 50 ft/s".into(),
-        speed: SPEED,
-        density: RHO,
+        speed: speed(),
+        density: rho(),
         gravity: 32.174,
         pitch: Pitch::FlightPath { gamma: 0.0 },
     }
@@ -53,7 +66,7 @@ fn flight() -> FlightPoint {
 fn mass_1dof() -> MassProperties {
     MassProperties {
         mass: 1.0,
-        ixx: IXX,
+        ixx: ixx(),
         izz: 1.0,
         ixz: 0.0,
     }
@@ -65,8 +78,8 @@ fn spec(table: DerivativeTable, alphas_deg: &[f64], reading: Reading) -> SweepSp
             name: "delta80".into(),
             aero: AeroSource::Polynomial {
                 table,
-                span: SPAN,
-                area: AREA,
+                span: span(),
+                area: area(),
             },
             mass: mass_1dof(),
         }],
@@ -84,10 +97,10 @@ fn spec(table: DerivativeTable, alphas_deg: &[f64], reading: Reading) -> SweepSp
 
 /// Eq. 7 and Eq. 9 for the §4.1 wing at α (rad).
 fn eq9(alpha: f64, cl_p0: f64) -> (f64, f64) {
-    let q = 0.5 * RHO * SPEED * SPEED;
+    let q = 0.5 * rho() * speed() * speed();
     let s = alpha.sin();
-    let omega = (-(q * AREA * SPAN / IXX) * s * -0.10).sqrt();
-    let a = -(3.0 * PI / 4.0) * cl_p0 / (s * -0.30 - omega * SPAN / SPEED);
+    let omega = (-(q * area() * span() / ixx()) * s * -0.10).sqrt();
+    let a = -(3.0 * PI / 4.0) * cl_p0 / (s * -0.30 - omega * span() / speed());
     (a, omega)
 }
 
@@ -139,7 +152,7 @@ fn paper_reading_reaches_the_r1_fixed_point() {
     let r = run(&spec(table_41([0.05, 0.05]), &[30.0], Reading::Paper), &Silent).unwrap();
     let c = r.points[0].cycle().unwrap();
     let (_, omega) = eq9(30f64.to_radians(), 0.05);
-    let fixed = -(0.75 * PI) * 0.05 / (0.5 * -0.30 - (0.5 + 3.0 * PI / 16.0) * omega * SPAN / SPEED);
+    let fixed = -(0.75 * PI) * 0.05 / (0.5 * -0.30 - (0.5 + 3.0 * PI / 16.0) * omega * span() / speed());
     // The iteration stops at |Δβ| <= 1e-6 rad + 1e-6 |β| and A = 2β/s: within ~5e-6 rad.
     assert!((c.amplitude - fixed).abs() < 5e-6, "{} vs {fixed}", c.amplitude);
     assert!((c.amplitude - 0.604371).abs() < 1e-5);
