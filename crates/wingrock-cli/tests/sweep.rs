@@ -21,7 +21,7 @@ fn json_has_the_predict_keys_and_agrees_with_predict() {
     assert_eq!(s["status"], "limit_cycle");
     let (a, b) = (num(p, "amplitude_rad"), num(s, "amplitude_rad"));
     // Eq. 9 both ways; the sweep's derivatives come from three-point zero-rate limits, exact
-    // for Eq. 3 up to rounding (≈ 16 ε/h = 4e-11 relative, wingrock-aero average_conditions).
+    // for Eq. 3 up to rounding (≈ 16 ε/h = 4e-11 relative, wingrock-model average_conditions).
     assert!((a / b - 1.0).abs() < 1e-9, "{a} vs {b}");
     assert!((num(p, "period_s") / num(s, "period_s") - 1.0).abs() < 1e-9);
 }
@@ -44,7 +44,22 @@ fn table_sweep_onset_and_summary() {
     let text = String::from_utf8_lossy(&out.stdout);
     // The table's C_lp0 crosses zero at 20 deg (linear interpolation): the onset, supercritical.
     assert!(text.contains("20.00 (supercritical)"), "{text}");
-    assert!(text.contains("39.066"), "max amplitude at 40 deg: {text}");
+    // The largest amplitude is at the last table row, 40 deg, where the consistent reading
+    // returns the table's derivatives exactly (docs/theory.md §3), so it is Eq. 9 of the
+    // fixture's inputs: Ω² = −(q̄Sb/I_xx) sin α C_lβ (Eq. 7), A = −(3π/4) C_lp0/D_c with
+    // D_c = sin α C_lpβ + (Ωb/V) C_lpp. By hand: q̄Sb/I_xx = 684.30 s⁻², Ω = 6.9559 rad/s,
+    // D_c = −0.192836 − 0.049060 = −0.241896, A = 0.68184 rad = 39.066 deg.
+    let (rho, v, area, span, ixx) = (0.002377, 50.0, 0.17633, 0.35265, 2.7e-4);
+    let (s, cl_beta, cl_p0, cl_pbeta, cl_pp) = (40f64.to_radians().sin(), -0.11, 0.07, -0.30, -1.0);
+    let omega = (-(0.5 * rho * v * v) * area * span / ixx * s * cl_beta).sqrt();
+    let d_c = s * cl_pbeta + omega * span / v * cl_pp;
+    let a_deg = (-0.75 * std::f64::consts::PI * cl_p0 / d_c).to_degrees();
+    // The hand arithmetic carries 5 significant digits: 39.066 ± 0.002.
+    assert!((a_deg - 39.066).abs() < 2e-3, "hand value {a_deg}");
+    // The table prints 3 decimals; the sweep's A equals Eq. 9 to ~1e-10 (the recipe's
+    // rounding), far inside the rounding of the last printed digit unless it sits on a tie.
+    let printed = format!("{a_deg:.3}");
+    assert!(text.contains(&printed), "max amplitude at 40 deg {printed}: {text}");
 }
 
 #[test]

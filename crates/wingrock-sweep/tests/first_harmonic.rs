@@ -112,6 +112,8 @@ fn norm(r: &[f64; 6]) -> f64 {
 }
 
 /// Gaussian elimination with partial pivoting.
+// Index loops mirror the row operations of the elimination.
+#[allow(clippy::needless_range_loop)]
 fn solve(mut m: [[f64; 6]; 6], mut v: [f64; 6]) -> [f64; 6] {
     for c in 0..6 {
         let p = (c..6).max_by(|&i, &j| m[i][c].abs().total_cmp(&m[j][c].abs())).unwrap();
