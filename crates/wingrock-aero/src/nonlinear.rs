@@ -1,5 +1,5 @@
 //! The nonlinear vortex-lattice aerodynamic model: potential flow plus Polhamus vortex lift,
-//! asymmetric in sideslip and roll, with vortex breakdown (issue 4).
+//! asymmetric in sideslip and roll, with vortex breakdown.
 //!
 //! [`VortexLatticeOracle`] is built once per geometry: lattice, influence matrix (LU-factored
 //! once), unit solutions, load table ([`AeroModel`]) and suction tables ([`SuctionModel`]). A state
@@ -22,7 +22,7 @@
 //!
 //! Body axes, radians, $\bar p = pb/2V$, $\bar r = rb/2V$ (body-axis rates), $C_l$ right wing
 //! down. The coefficients are totals, so damping derivatives taken from them by
-//! [`crate::average_conditions`] are secant slopes (spec FLAG N2).
+//! [`crate::average_conditions`] are secant slopes (docs/theory.md §1.1).
 
 use crate::breakdown::{BreakdownCorrelation, SideConditions, side_conditions};
 use crate::error::AeroError;
@@ -31,12 +31,12 @@ use crate::influence_matrix::SolverOptions;
 use crate::lattice::LatticeSpec;
 use crate::loads::{Loads, to_stability};
 use crate::model::AeroModel;
-use crate::oracle::{AeroState, AerodynamicModel, Coefficients};
 use crate::solve::FlightState;
 use crate::suction::{Side, SuctionModel, wake_yaw};
 use crate::vortex_lift::{VortexLiftGeometry, increment, retained_fraction};
 use serde::Serialize;
 use std::sync::Arc;
+use wingrock_model::{AeroState, AerodynamicModel, Coefficients, ModelError};
 
 /// Which effects the nonlinear model includes (module docs).
 #[derive(Debug, Clone, PartialEq)]
@@ -198,7 +198,7 @@ pub struct VortexLatticeOracle {
     options: NonlinearOptions,
 }
 
-/// The same name, as the issue calls it.
+/// Another name for [`VortexLatticeOracle`]: the nonlinear aerodynamic model.
 pub type NonlinearAero = VortexLatticeOracle;
 
 impl VortexLatticeOracle {
@@ -387,7 +387,7 @@ impl VortexLatticeOracle {
 }
 
 impl AerodynamicModel for VortexLatticeOracle {
-    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, AeroError> {
+    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, ModelError> {
         let s = FlightState::new(state.alpha, state.beta, state.pbar, 0.0, state.rbar)?;
         let l = self.evaluate(&s).loads;
         Ok(Coefficients {

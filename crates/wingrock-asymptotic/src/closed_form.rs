@@ -1,11 +1,11 @@
-//! The closed-form first-order theory of the 1-DOF model, Eqs. 7–9 (spec §1.2, §2.2, §5.7).
+//! The closed-form first-order theory of the 1-DOF model, Eqs. 7–9 (docs/theory.md §1.2, §2.2, §5.7).
 //!
 //! For Eq. 5 with $L_0 = 0$ and the paper's kinematics $\beta = s\varphi$, $s = \sin\alpha_s$,
 //!
 //! $$\ddot\varphi = sL_\beta\varphi + (L_{p0} + sL_{p\beta}|\varphi| + L_{pp}|\dot\varphi|)\dot\varphi,$$
 //!
 //! first-order averaging of $\varphi = a\cos\theta$, $\dot\varphi = -a\Omega\sin\theta$ gives
-//! the amplitude equation (spec §2.2)
+//! the amplitude equation (docs/theory.md §2.2)
 //!
 //! $$\dot a = F(a) = \frac a2\Big[L_{p0} + \frac{4a}{3\pi}D\Big], \qquad
 //!   D = sL_{p\beta} + 2\Omega L_{pp},$$
@@ -16,6 +16,8 @@
 
 pub use crate::error::AsymptoticError;
 use crate::error::finite;
+// Re-exported so that `wingrock_asymptotic::closed_form::BtRegime` keeps working.
+pub use crate::regime::BtRegime;
 use serde::Serialize;
 use std::f64::consts::{PI, TAU};
 use wingrock_dynamics::Case;
@@ -25,7 +27,7 @@ use wingrock_dynamics::eom::{Eq5Roll, Kinematics};
 const THREE_PI_OVER_FOUR: f64 = 0.75 * PI;
 
 /// Stability of a limit cycle from the slope of the amplitude equation:
-/// stable iff $F'(A) < 0$ (spec §2.1).
+/// stable iff $F'(A) < 0$ (docs/theory.md §2.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CycleStability {
@@ -48,63 +50,7 @@ impl CycleStability {
     }
 }
 
-/// The four cases of the spec §2.2 table, from the signs of $L_{p0}$ (small amplitudes) and
-/// $D = sL_{p\beta} + 2\Omega L_{pp}$ (large amplitudes), plus the degenerate undamped case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum BtRegime {
-    /// $L_{p0} > 0$, $D < 0$: the origin is unstable and a **stable** limit cycle exists
-    /// (wing rock; supercritical Hopf).
-    SupercriticalWingRock,
-    /// $L_{p0} < 0$, $D > 0$: the origin is stable and an **unstable** limit cycle is the
-    /// threshold; disturbances below $A$ decay, above it diverge (subcritical Hopf).
-    SubcriticalThreshold,
-    /// $L_{p0} \ge 0$, $D \ge 0$ (not both zero): no limit cycle, every motion grows.
-    Divergence,
-    /// $L_{p0} \le 0$, $D \le 0$ (not both zero): no limit cycle, every motion decays.
-    Decay,
-    /// $L_{p0} = D = 0$: no damping to first order; the amplitude is not determined.
-    Neutral,
-}
-
-impl BtRegime {
-    /// The case of the spec §2.2 table for the linear damping $L_{p0}$ and the nonlinear
-    /// damping $D$ (any common positive scaling, e.g. $C_{l_{p0}}$ and $D_c$, gives the same).
-    pub fn from_damping(l_p0: f64, d: f64) -> Self {
-        if l_p0 > 0.0 && d < 0.0 {
-            Self::SupercriticalWingRock
-        } else if l_p0 < 0.0 && d > 0.0 {
-            Self::SubcriticalThreshold
-        } else if l_p0 == 0.0 && d == 0.0 {
-            Self::Neutral
-        } else if l_p0 >= 0.0 && d >= 0.0 {
-            Self::Divergence
-        } else {
-            Self::Decay
-        }
-    }
-
-    /// Whether this case has a limit cycle.
-    pub fn has_limit_cycle(self) -> bool {
-        matches!(self, Self::SupercriticalWingRock | Self::SubcriticalThreshold)
-    }
-}
-
-impl std::fmt::Display for BtRegime {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Self::SupercriticalWingRock => "L_p0 > 0, D < 0: stable limit cycle (wing rock)",
-            Self::SubcriticalThreshold => {
-                "L_p0 < 0, D > 0: unstable limit cycle (threshold: smaller motions decay, larger diverge)"
-            }
-            Self::Divergence => "L_p0 and D both >= 0: no limit cycle, every motion diverges",
-            Self::Decay => "L_p0 and D both <= 0: no limit cycle, every motion decays",
-            Self::Neutral => "L_p0 = D = 0: no first-order damping, amplitude undetermined",
-        })
-    }
-}
-
-/// The first-order limit cycle of Eq. 5 (Eqs. 7–9, spec §2.2).
+/// The first-order limit cycle of Eq. 5 (Eqs. 7–9, docs/theory.md §2.2).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct BtLimitCycle {
     /// Roll amplitude $A$ (first harmonic), rad (Eq. 9).
@@ -118,11 +64,11 @@ pub struct BtLimitCycle {
     /// $F'(A) = -L_{p0}/2$, s⁻¹: the amplitude transient near $A$ goes as $e^{F'(A)t}$.
     pub growth_rate: f64,
     /// The small parameter $\epsilon = L_{p0}/\Omega$ (signed; $|\epsilon|$ sets the accuracy,
-    /// spec §4.1: relative error $\approx 0.03\epsilon^2$).
+    /// docs/theory.md §4.1: relative error $\approx 0.03\epsilon^2$).
     pub epsilon: f64,
 }
 
-/// The first-order amplitude-dependent sensitivities of Eq. 9 (spec §5.7), rad per unit of each
+/// The first-order amplitude-dependent sensitivities of Eq. 9 (docs/theory.md §5.7), rad per unit of each
 /// nondimensional derivative ($C_{l_{p0}}$, $C_{l_{pp}}$ per unit $\bar p$; $C_{l_{p\beta}}$,
 /// $C_{l_\beta}$ per rad).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -203,7 +149,7 @@ pub fn nonlinear_damping(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     Ok(model.sin_alpha * model.l_pbeta + 2.0 * om * model.l_pp)
 }
 
-/// The first-order amplitude rate of Eq. 5 with $L_0 = 0$ (spec §2.2), rad/s:
+/// The first-order amplitude rate of Eq. 5 with $L_0 = 0$ (docs/theory.md §2.2), rad/s:
 ///
 /// $$\dot a = F(a) = \frac a2\Big[L_{p0} + \frac{4a}{3\pi}(sL_{p\beta} + 2\Omega L_{pp})\Big]$$
 ///
@@ -221,7 +167,7 @@ pub fn amplitude_rate(model: &Eq5Roll, a: f64) -> Result<f64, AsymptoticError> {
     Ok(0.5 * a * (model.l_p0 + 4.0 * a / (3.0 * PI) * d))
 }
 
-/// The spec §2.2 case of `model` from the signs of $L_{p0}$ and $D$.
+/// The docs/theory.md §2.2 case of `model` from the signs of $L_{p0}$ and $D$.
 ///
 /// Errors: [`AsymptoticError::OmegaSquaredNotPositive`] (no oscillation at all).
 pub fn regime(model: &Eq5Roll) -> Result<BtRegime, AsymptoticError> {
@@ -235,7 +181,7 @@ pub fn regime(model: &Eq5Roll) -> Result<BtRegime, AsymptoticError> {
 ///
 /// Requires $L_0 = 0$ and [`Kinematics::Paper`]. Errors:
 /// [`AsymptoticError::OmegaSquaredNotPositive`], [`AsymptoticError::AmplitudeNotPositive`]
-/// (with the §2.2 case), [`AsymptoticError::OffsetNotSupported`],
+/// (with the docs/theory.md §2.2 case), [`AsymptoticError::OffsetNotSupported`],
 /// [`AsymptoticError::KinematicsNotSupported`].
 pub fn amplitude(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     check_closed_form(model)?;
@@ -243,7 +189,7 @@ pub fn amplitude(model: &Eq5Roll) -> Result<f64, AsymptoticError> {
     positive_amplitude(-THREE_PI_OVER_FOUR * model.l_p0 / d, model.l_p0, d)
 }
 
-/// $A$ if it is finite and positive, else the §2.2 reason.
+/// $A$ if it is finite and positive, else the docs/theory.md §2.2 reason.
 fn positive_amplitude(a: f64, l_p0: f64, d: f64) -> Result<f64, AsymptoticError> {
     if a.is_finite() && a > 0.0 {
         Ok(a)
@@ -274,7 +220,7 @@ fn nondimensional(case: &Case) -> Result<(f64, f64, f64, f64), AsymptoticError> 
     Ok((om, s, reduced, s * d.cl_pbeta + reduced * d.cl_pp))
 }
 
-/// Eq. 9 (nondimensional form, spec FLAG 9: correct as printed): the limit-cycle amplitude of
+/// Eq. 9 (nondimensional form, docs/theory.md §1.2: correct as printed): the limit-cycle amplitude of
 /// the 1-DOF model of `case`, rad,
 ///
 /// $$A = -\frac{3\pi}{4}\,\frac{C_{l_{p0}}}{sC_{l_{p\beta}} + (\Omega b/V)C_{l_{pp}}},$$
@@ -300,13 +246,13 @@ pub fn amplitude_from_case(case: &Case) -> Result<f64, AsymptoticError> {
     }
 }
 
-/// $K = \bar qSb^2/(2I_{xx}V)$, s⁻¹: $L_{p0} = KC_{l_{p0}}$ and $D = KD_c$ (spec FLAG 9).
+/// $K = \bar qSb^2/(2I_{xx}V)$, s⁻¹: $L_{p0} = KC_{l_{p0}}$ and $D = KD_c$ (docs/theory.md §1.2).
 fn roll_damping_factor(case: &Case) -> f64 {
     let b = case.reference.span;
     case.flight.dynamic_pressure() * case.reference.area * b * b / (2.0 * case.mass.ixx * case.flight.speed)
 }
 
-/// Eqs. 7–9 and the spec §2.2 table: the first-order limit cycle of Eq. 5.
+/// Eqs. 7–9 and the docs/theory.md §2.2 table: the first-order limit cycle of Eq. 5.
 ///
 /// $$\Omega = \sqrt{-sL_\beta},\quad P = \frac{2\pi}{\Omega},\quad
 ///   A = -\frac{3\pi}{4}\frac{L_{p0}}{sL_{p\beta} + 2\Omega L_{pp}},\quad
@@ -335,7 +281,7 @@ pub fn limit_cycle_from_case(case: &Case) -> Result<BtLimitCycle, AsymptoticErro
     limit_cycle(&Eq5Roll::from_case(case, Kinematics::Paper))
 }
 
-/// Spec §5.7: the sensitivities of the Eq. 9 amplitude to the derivatives,
+/// docs/theory.md §5.7: the sensitivities of the Eq. 9 amplitude to the derivatives,
 ///
 /// $$\frac{\partial A}{\partial C_{l_{p0}}} = \frac A{C_{l_{p0}}},\quad
 ///   \frac{\partial A}{\partial C_{l_{p\beta}}} = -\frac{As}{D_c},\quad

@@ -1,4 +1,4 @@
-//! The paper's outer aero–dynamics iteration, Eqs. 23–26 (spec §3): from an aerodynamic model
+//! The paper's outer aero–dynamics iteration, Eqs. 23–26 (docs/theory.md §3): from an aerodynamic model
 //! (not a derivative set) to a self-consistent limit cycle.
 //!
 //! The nonlinear derivatives depend on the amplitude at which they are taken, and the amplitude
@@ -9,11 +9,11 @@
 //!    $C_{l_\beta}$ at $\beta_{ave}$ (1-DOF); for 3-DOF Eq. 20, $\Omega^2 = -G\bar L_\beta$ with
 //!    $G = \sin\alpha_s$ at the first iteration, then the Ω of the previous cycle;
 //! 3. sets $\bar p_{ave} = \Omega A_k b/(4V)$ (Eq. 25) and evaluates the derivatives at the
-//!    average conditions ([`wingrock_aero::average_conditions`], R1 or R3);
+//!    average conditions ([`wingrock_model::average_conditions`], R1 or R3);
 //! 4. solves for the limit cycle with [`predict()`](crate::predict()) (1-DOF: Eq. 9 or
 //!    averaging; 3-DOF: the paper's Eqs. 19–22 or HB1);
 //! 5. sets $\beta_{new} = (A/2)\,G$ with $G = \sin\alpha_s$ (the paper) or the cycle's own
-//!    sideslip ratio (FLAG 26, [`BetaUpdate::ModeRatio`]);
+//!    sideslip ratio (docs/theory.md §1.4, [`BetaUpdate::ModeRatio`]);
 //! 6. stops when $|\beta_{new} - \beta_{ave}| \le \epsilon_a + \epsilon_r|\beta_{ave}|$
 //!    (1e-6 rad and 1e-6 by default), else $\beta_{ave} \leftarrow \beta_{ave} +
 //!    \omega(\beta_{new} - \beta_{ave})$ with $\omega = 1$, or $\omega_r = 0.5$ once the
@@ -31,15 +31,15 @@ use crate::error::SolverError;
 use crate::outcome::{LimitCycle, NoLimitCycleReason, Outcome};
 use crate::predict::{AMPLITUDE_MAX, Dof, Method, PredictOptions, predict};
 use serde::{Deserialize, Serialize};
-use wingrock_aero::average_conditions::{
-    AverageDerivatives, DEFAULT_LIMIT_STEP, PAPER_START_BETA, Reading, RecipeOptions, SideslipSample,
-    average_derivatives_from,
-};
-use wingrock_aero::{AeroError, AerodynamicModel};
 use wingrock_dynamics::{
     BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, Kinematics, MassProperties,
     ReferenceGeometry,
 };
+use wingrock_model::average_conditions::{
+    AverageDerivatives, DEFAULT_LIMIT_STEP, PAPER_START_BETA, Reading, RecipeOptions, SideslipSample,
+    average_derivatives_from,
+};
+use wingrock_model::{AerodynamicModel, ModelError};
 
 /// Ratio $\Delta_k/\Delta_{k-1}$ of successive corrections below which the iteration is
 /// declared oscillating and under-relaxed from then on.
@@ -47,7 +47,7 @@ use wingrock_dynamics::{
 /// Near a fixed point the update is $\Delta_k \approx m\,\Delta_{k-1}$ with $m$ the slope of
 /// the map. Relaxing by $\omega$ changes the slope to $1 - \omega(1 - m)$; for $\omega = 1/2$
 /// that is $(1 + m)/2$, smaller in magnitude than $|m|$ exactly when $m < -1/3$. A faster
-/// alternating contraction (e.g. $m \approx -0.14$ for R1 on the spec §4.1 wing) is left alone.
+/// alternating contraction (e.g. $m \approx -0.14$ for R1 on the docs/theory.md §4.1 wing) is left alone.
 pub const OSCILLATION_RATIO: f64 = -1.0 / 3.0;
 
 /// Lateral trim coefficients at most this fraction of the largest coefficient magnitude at the
@@ -56,7 +56,7 @@ pub const OSCILLATION_RATIO: f64 = -1.0 / 3.0;
 /// A symmetric vortex-lattice solution has lateral loads of order 1e-16 relative to $C_L$.
 pub const TRIM_ROUNDING: f64 = 1e-12;
 
-/// How the new average sideslip follows from the amplitude (Eq. 26, spec FLAG 26).
+/// How the new average sideslip follows from the amplitude (Eq. 26, docs/theory.md §1.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum BetaUpdate {
@@ -78,7 +78,7 @@ pub struct OuterIterationOptions {
     pub kinematics: Kinematics,
     /// R1 "paper" or R3 "consistent" derivatives.
     pub reading: Reading,
-    /// Eq. 26 as printed or with G (FLAG 26).
+    /// Eq. 26 as printed or with G (docs/theory.md §1.4).
     pub beta_update: BetaUpdate,
     /// Starting $\beta_{ave}$, rad (> 0).
     pub beta_start: f64,
@@ -95,7 +95,7 @@ pub struct OuterIterationOptions {
 }
 
 impl Default for OuterIterationOptions {
-    /// Spec §3: 1-DOF, R1, sin α_s, β_ave = 10°, 1e-6 rad + 1e-6 relative, 50 iterations,
+    /// docs/theory.md §3: 1-DOF, R1, sin α_s, β_ave = 10°, 1e-6 rad + 1e-6 relative, 50 iterations,
     /// $\omega_r = 0.5$.
     fn default() -> Self {
         Self {
@@ -206,7 +206,7 @@ impl OuterIteration {
     }
 }
 
-/// Run the outer iteration (spec §3) for the model at `flight.alpha_s`.
+/// Run the outer iteration (docs/theory.md §3) for the model at `flight.alpha_s`.
 ///
 /// `mass` must be valid for `options.dof` (1-DOF: I_xx only). Errors are for questions that
 /// cannot be answered (invalid input, an aerodynamic model that fails or is asked outside its
@@ -484,7 +484,7 @@ fn validate(flight: &FlightCondition, mass: &MassProperties, o: &OuterIterationO
         return invalid("outer.relaxation", o.relaxation, "a relaxation factor in (0, 1]");
     }
     if !(o.limit_step.is_finite() && o.limit_step > 0.0) {
-        return Err(AeroError::InvalidInput {
+        return Err(ModelError::InvalidInput {
             field: "outer.limit_step",
             value: o.limit_step,
             expected: "a finite step > 0",

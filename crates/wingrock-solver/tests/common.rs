@@ -4,7 +4,7 @@
 //! delta wing with a vertical fin flown as a free-flight model, in US units (ft, slug, s). Each
 //! has gravity ($\bar Y_\varphi \ne 0$), weathercock stability ($C_{n_\beta} \ne 0$), side force
 //! and yaw coupling, so that the sideslip and yaw lag the roll (the phase lags the paper's
-//! Eqs. 19–22 drop, spec §2.3). Mass and lift are roughly consistent with level flight:
+//! Eqs. 19–22 drop, docs/theory.md §2.3). Mass and lift are roughly consistent with level flight:
 //! $W/(\bar qS) \approx C_L$ of a 76° delta at that α (≈ 1.0 at 30°, 0.85 at 25°).
 
 #![allow(dead_code)] // each test module uses a different subset
@@ -66,7 +66,7 @@ pub fn delta76_30fps() -> Case {
 /// Set B: 300 ft/s, α = 25°, a 9100 lb vehicle (span 10 ft, root chord 20 ft, S = 100 ft²).
 ///
 /// Unstable basic roll damping ($C_{l_{p0}} = +0.02$), light yaw damping
-/// ($\Omega/|\bar N_r| \approx 30$: yaw is stiffness-dominated, where spec §4.2 found the paper
+/// ($\Omega/|\bar N_r| \approx 30$: yaw is stiffness-dominated, where docs/theory.md §4.2 found the paper
 /// worst).
 pub fn delta76_300fps() -> Case {
     wingrock_dynamics::reference_cases::flying_wing_76_300fps()
@@ -124,29 +124,10 @@ pub fn delta76_300fps_stable() -> Case {
     c
 }
 
-/// The 80° delta free-to-roll model of spec §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad).
+/// The 80° delta free-to-roll model of docs/theory.md §4.1 (Ω = 5.8493 rad/s, A = 0.61598 rad),
+/// from [`wingrock_dynamics::reference_cases`].
 pub fn delta80_1dof() -> Case {
-    Case {
-        flight: FlightCondition {
-            speed: 50.0,
-            density: RHO_US,
-            alpha_s: 30f64.to_radians(),
-            theta: 30f64.to_radians(),
-            gravity: G_US,
-        },
-        mass: MassProperties::roll_only(2.7e-4),
-        reference: ReferenceGeometry {
-            area: 0.17633,
-            span: 0.35265,
-        },
-        derivatives: Derivatives {
-            cl_beta: -0.10,
-            cl_p0: 0.05,
-            cl_pbeta: -0.30,
-            cl_pp: -1.0,
-            ..Default::default()
-        },
-    }
+    wingrock_dynamics::reference_cases::delta80_spec_4_1()
 }
 
 /// Relative difference (a − b)/b.

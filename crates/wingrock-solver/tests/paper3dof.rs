@@ -1,6 +1,6 @@
-//! The paper's Eqs. 19–22 against their own algebra (spec §2.4, §4.2): the exact cubic, the
+//! The paper's Eqs. 19–22 against their own algebra (docs/theory.md §2.4, §4.2): the exact cubic, the
 //! fixed-point iteration and the dimensional g/f/h forms must agree. They are *not* compared with
-//! a simulation (spec §4.2: they drop terms of leading order).
+//! a simulation (docs/theory.md §4.2: they drop terms of leading order).
 
 use crate::common::*;
 use std::f64::consts::PI;
@@ -8,7 +8,7 @@ use wingrock_dynamics::{BarredDerivatives, Case, MomentDerivatives};
 use wingrock_solver::paper3dof::*;
 use wingrock_solver::{NoLimitCycleReason, cubic_solutions, fixed_point};
 
-/// Spec §4.2: the cubic, the fixed point and the g/f/h forms agree to 1e-10.
+/// docs/theory.md §4.2: the cubic, the fixed point and the g/f/h forms agree to 1e-10.
 const ALGEBRA_TOL: f64 = 1e-10;
 
 /// Every form of Eqs. 19–22 at one cubic root.
@@ -25,7 +25,7 @@ fn check_forms(case: &Case, s: &PaperSolution) {
     assert!(rel(omega_squared_eq20_dimensional(case, s.g), s.omega * s.omega).abs() < ALGEBRA_TOL);
     assert!(rel(sideslip_ratio_eq21_dimensional(case, s.h), s.g).abs() < ALGEBRA_TOL);
     assert!(rel(yaw_ratio_eq22_dimensional(case, s.g, s.amplitude, s.omega), s.h).abs() < ALGEBRA_TOL);
-    // ρ = L̄_r/N̄_r = h cos α_s (spec FLAG 19).
+    // ρ = L̄_r/N̄_r = h cos α_s (docs/theory.md §1.3).
     let k = InertiaFactors::from_case(case);
     let cubic = CubicInOmega::new(&b).unwrap();
     assert!(rel(k.h * case.flight.alpha_s.cos(), cubic.rho).abs() < ALGEBRA_TOL);
@@ -41,7 +41,7 @@ fn cubic_fixed_point_and_gfh_forms_agree_on_the_constructed_sets() {
         let r = roots[0];
         check_forms(&case, &r);
         let fp = fixed_point(&b, case.flight.alpha_s.sin(), FIXED_POINT_MAX_ITERATIONS).expect("converges");
-        // Spec §2.4: 6–9 iterations in every case tested; allow a generous cap but require it
+        // docs/theory.md §2.4: 6–9 iterations in every case tested; allow a generous cap but require it
         // to be an actual iteration.
         assert!(fp.iterations >= 2 && fp.iterations < 60, "{} iterations", fp.iterations);
         for (x, y) in [

@@ -3,7 +3,7 @@
 use crate::detail::CycleDetail;
 use crate::spec::FlightPoint;
 use serde::Serialize;
-use wingrock_aero::LinearDerivatives;
+use wingrock_model::LinearDerivatives;
 use wingrock_solver::{LimitCycle, LinearStability, OnsetAlpha, OnsetReport, OuterIteration, OuterOutcome};
 
 /// One configuration as swept.
@@ -28,7 +28,7 @@ pub struct AlphaPoint {
     pub flight: usize,
     /// Angle of attack, rad.
     pub alpha: f64,
-    /// The outer iteration (spec §3): outcome and history.
+    /// The outer iteration (docs/theory.md §3): outcome and history.
     pub iteration: OuterIteration,
     /// The zero-amplitude derivatives at α (the onset indicator's).
     pub linear: LinearDerivatives,
@@ -76,7 +76,7 @@ pub struct Series {
     /// Index into [`SweepResult::flights`].
     pub flight: usize,
     /// Every crossing of the small-amplitude damping on the sorted α grid
-    /// ([`wingrock_solver::onset_alpha`]); `None` with a note if it could not be searched.
+    /// ([`wingrock_solver::onset_alpha()`]); `None` with a note if it could not be searched.
     pub onset: Option<OnsetReport>,
     /// Why [`Self::onset`] is missing, or what limited it.
     pub onset_note: Option<String>,

@@ -2,6 +2,7 @@
 //! outer iteration under R3 reproduces Eq. 9 exactly), a damping that changes sign at a known
 //! α (the onset), and the potential-flow lattice (runs, no nonlinearity).
 
+use crate::first_harmonic;
 use approx::assert_relative_eq;
 use std::f64::consts::PI;
 use std::sync::atomic::{AtomicU64, Ordering};
@@ -9,25 +10,38 @@ use wingrock_aero::{
     DerivativeTable, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing,
     average_conditions::Reading,
 };
-use wingrock_dynamics::MassProperties;
+use wingrock_dynamics::{Case, MassProperties, reference_cases};
 use wingrock_solver::{Criticality, Dof, Method, OuterIterationOptions};
 use wingrock_sweep::{
     AeroSource, Configuration, DetailSelection, FlightPoint, Pitch, Progress, Silent, SweepError, SweepOptions,
     SweepResult, SweepSpec, run,
 };
 
-/// The spec §4.1 80° delta free-to-roll model (ft, slug, s).
-const SPAN: f64 = 0.35265;
-const AREA: f64 = 0.17633;
-const IXX: f64 = 2.7e-4;
-const SPEED: f64 = 50.0;
-const RHO: f64 = 0.002377;
+/// The docs/theory.md §4.1 80° delta free-to-roll model (ft, slug, s) of `reference_cases`.
+fn delta80() -> Case {
+    reference_cases::delta80_spec_4_1()
+}
+fn span() -> f64 {
+    delta80().reference.span
+}
+fn area() -> f64 {
+    delta80().reference.area
+}
+fn ixx() -> f64 {
+    delta80().mass.ixx
+}
+fn speed() -> f64 {
+    delta80().flight.speed
+}
+fn rho() -> f64 {
+    delta80().flight.density
+}
 
 fn deg(a: &[f64]) -> Vec<f64> {
     a.iter().map(|x| x.to_radians()).collect()
 }
 
-/// The §4.1 derivative set, constant over α in [10°, 50°], as a user table.
+/// The docs/theory.md §4.1 derivative set, constant over α in [10°, 50°], as a user table.
 fn table_41(cl_p0: [f64; 2]) -> DerivativeTable {
     DerivativeTable {
         alpha: deg(&[10.0, 50.0]),
@@ -42,8 +56,8 @@ fn table_41(cl_p0: [f64; 2]) -> DerivativeTable {
 fn flight() -> FlightPoint {
     FlightPoint {
         name: "V = 50 ft/s".into(),
-        speed: SPEED,
-        density: RHO,
+        speed: speed(),
+        density: rho(),
         gravity: 32.174,
         pitch: Pitch::FlightPath { gamma: 0.0 },
     }
@@ -52,7 +66,7 @@ fn flight() -> FlightPoint {
 fn mass_1dof() -> MassProperties {
     MassProperties {
         mass: 1.0,
-        ixx: IXX,
+        ixx: ixx(),
         izz: 1.0,
         ixz: 0.0,
     }
@@ -64,8 +78,8 @@ fn spec(table: DerivativeTable, alphas_deg: &[f64], reading: Reading) -> SweepSp
             name: "delta80".into(),
             aero: AeroSource::Polynomial {
                 table,
-                span: SPAN,
-                area: AREA,
+                span: span(),
+                area: area(),
             },
             mass: mass_1dof(),
         }],
@@ -83,10 +97,10 @@ fn spec(table: DerivativeTable, alphas_deg: &[f64], reading: Reading) -> SweepSp
 
 /// Eq. 7 and Eq. 9 for the §4.1 wing at α (rad).
 fn eq9(alpha: f64, cl_p0: f64) -> (f64, f64) {
-    let q = 0.5 * RHO * SPEED * SPEED;
+    let q = 0.5 * rho() * speed() * speed();
     let s = alpha.sin();
-    let omega = (-(q * AREA * SPAN / IXX) * s * -0.10).sqrt();
-    let a = -(3.0 * PI / 4.0) * cl_p0 / (s * -0.30 - omega * SPAN / SPEED);
+    let omega = (-(q * area() * span() / ixx()) * s * -0.10).sqrt();
+    let a = -(3.0 * PI / 4.0) * cl_p0 / (s * -0.30 - omega * span() / speed());
     (a, omega)
 }
 
@@ -112,11 +126,11 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
         assert_eq!(p.alpha, a, "input order kept");
         let c = p.cycle().expect("a converged cycle");
         let (amplitude, omega) = eq9(a, 0.05);
-        // R3 is exact for the Eq. 3 model (spec §3): the converged cycle is Eq. 9 to rounding.
+        // R3 is exact for the Eq. 3 model (docs/theory.md §3): the converged cycle is Eq. 9 to rounding.
         assert_relative_eq!(c.amplitude, amplitude, max_relative = 1e-10);
         assert_relative_eq!(c.omega, omega, max_relative = 1e-10);
         assert!(c.stable);
-        // Spec §3: R3 converges in 2 iterations for the Eq. 3 model.
+        // docs/theory.md §3: R3 converges in 2 iterations for the Eq. 3 model.
         assert_eq!(p.iteration.iterations(), 2);
     }
     let s = &r.series[0];
@@ -133,12 +147,12 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
 
 #[test]
 fn paper_reading_reaches_the_r1_fixed_point() {
-    // Spec §3: R1's fixed point for the synthetic oracle is
+    // docs/theory.md §3: R1's fixed point for the synthetic oracle is
     // A = -(3π/4) c0 / [s c1 + (1/2 + 3π/16)(Ωb/V) c2], 0.604371 rad at α = 30°.
     let r = run(&spec(table_41([0.05, 0.05]), &[30.0], Reading::Paper), &Silent).unwrap();
     let c = r.points[0].cycle().unwrap();
     let (_, omega) = eq9(30f64.to_radians(), 0.05);
-    let fixed = -(0.75 * PI) * 0.05 / (0.5 * -0.30 - (0.5 + 3.0 * PI / 16.0) * omega * SPAN / SPEED);
+    let fixed = -(0.75 * PI) * 0.05 / (0.5 * -0.30 - (0.5 + 3.0 * PI / 16.0) * omega * span() / speed());
     // The iteration stops at |Δβ| <= 1e-6 rad + 1e-6 |β| and A = 2β/s: within ~5e-6 rad.
     assert!((c.amplitude - fixed).abs() < 5e-6, "{} vs {fixed}", c.amplitude);
     assert!((c.amplitude - 0.604371).abs() < 1e-5);
@@ -226,14 +240,14 @@ fn cycle_detail_loops_and_ellipse() {
     let r = run(&sp, &Silent).unwrap();
     let d = &r.details[0];
     let (a, omega) = eq9(30f64.to_radians(), 0.05);
-    // Spec §5.8: the net work vanishes at the Eq. 9 amplitude (quadrature exact to rounding).
+    // docs/theory.md §5.8: the net work vanishes at the Eq. 9 amplitude (quadrature exact to rounding).
     let scale: f64 = d.theory_loop.cl.iter().fold(0.0_f64, |m, c| m.max(c.abs())) * a;
     assert!(
         d.theory_loop.net_work.abs() < 1e-12 * scale,
         "{}",
         d.theory_loop.net_work
     );
-    // The simulated cycle (ε = L_p0/Ω ≈ 0.02) is Eq. 9 to 0.05 % (spec §4.1 table).
+    // The simulated cycle (ε = L_p0/Ω ≈ 0.02) is Eq. 9 to 0.05 % (docs/theory.md §4.1 table).
     assert!((d.simulation.amplitude_first_harmonic / a - 1.0).abs() < 5e-4);
     let sim = d.simulated_loop.as_ref().expect("a full simulated cycle");
     // A periodic orbit does no net work; the trapezoidal sum over 200 samples per period errs by
@@ -251,45 +265,54 @@ fn cycle_detail_loops_and_ellipse() {
 
 #[test]
 fn three_dof_flying_wing_matches_predict() {
-    // The fixtures/flying_wing_3dof.toml set at α = 25° (one table row), HB1, R3: the outer
-    // iteration is then a fixed point of predict's own HB1 root.
+    // The flying wing of `reference_cases` (fixtures/flying_wing_3dof.toml) as a one-row user
+    // table at α = 25°, HB1, R3: R3 returns the table's Eq. 2–3 derivatives exactly
+    // (docs/theory.md §3), so every outer iteration solves the same HB1 problem and the sweep's
+    // cycle is the HB1 root of the reference case itself.
+    let case = reference_cases::flying_wing_76_300fps();
+    let d = case.derivatives;
+    let one = |x: f64| Some(vec![x]);
     let table = DerivativeTable {
-        alpha: deg(&[25.0]),
-        cl_beta: Some(vec![-0.12]),
-        cl_p0: Some(vec![0.02]),
-        cl_pbeta: Some(vec![-0.3]),
-        cl_pp: Some(vec![-0.8]),
-        cl_r: Some(vec![0.15]),
-        cn_beta: Some(vec![0.1]),
-        cn_p0: Some(vec![-0.05]),
-        cn_pbeta: Some(vec![0.1]),
-        cn_pp: Some(vec![0.2]),
-        cn_r: Some(vec![-0.5]),
-        cy_beta: Some(vec![-0.8]),
-        cy_p: Some(vec![0.15]),
-        cy_r: Some(vec![0.4]),
+        alpha: vec![case.flight.alpha_s],
+        cl_beta: one(d.cl_beta),
+        cl_p0: one(d.cl_p0),
+        cl_pbeta: one(d.cl_pbeta),
+        cl_pp: one(d.cl_pp),
+        cl_r: one(d.cl_r),
+        cn_beta: one(d.cn_beta),
+        cn_p0: one(d.cn_p0),
+        cn_pbeta: one(d.cn_pbeta),
+        cn_pp: one(d.cn_pp),
+        cn_r: one(d.cn_r),
+        cy_beta: one(d.cy_beta),
+        cy_p: one(d.cy_p),
+        cy_r: one(d.cy_r),
         ..Default::default()
     };
+    assert!(
+        d.cl0 == 0.0 && d.cn0 == 0.0 && d.cy0 == 0.0,
+        "HB1 assumes the symmetric trim"
+    );
     let sp = SweepSpec {
         configurations: vec![Configuration {
             name: "flying wing".into(),
             aero: AeroSource::Polynomial {
                 table,
-                span: 10.0,
-                area: 100.0,
+                span: case.reference.span,
+                area: case.reference.area,
             },
-            mass: MassProperties {
-                mass: 283.0,
-                ixx: 917.0,
-                izz: 8870.0,
-                ixz: 150.0,
-            },
+            mass: case.mass,
         }],
         flights: vec![FlightPoint {
-            speed: 300.0,
-            ..flight()
+            name: "V = 300 ft/s".into(),
+            speed: case.flight.speed,
+            density: case.flight.density,
+            gravity: case.flight.gravity,
+            pitch: Pitch::FlightPath {
+                gamma: case.flight.theta - case.flight.alpha_s,
+            },
         }],
-        alphas: deg(&[25.0]),
+        alphas: vec![case.flight.alpha_s],
         options: SweepOptions {
             outer: OuterIterationOptions {
                 dof: Dof::Three,
@@ -304,14 +327,27 @@ fn three_dof_flying_wing_matches_predict() {
     };
     let r = run(&sp, &Silent).unwrap();
     let c = r.points[0].cycle().expect("a 3-DOF cycle");
-    // README: HB1 gives A = 42.853 deg for this wing (printed to 3 decimals).
+
+    // The expected cycle: HB1 solved in this test from the equations of docs/theory.md §2.5 and
+    // the nomenclature (first_harmonic.rs), by Newton from the paper's in-phase guess, not from
+    // the sweep's answer; it must be a root (scaled residual at rounding level).
+    let (x, res) = first_harmonic::hb1_by_hand(&case, first_harmonic::in_phase_start(&case, 0.5));
     assert!(
-        (c.amplitude.to_degrees() - 42.853).abs() < 5e-4,
-        "{}",
-        c.amplitude.to_degrees()
+        res < 1e-12,
+        "independent HB1 did not converge: residual {res}, x = {x:?}"
     );
+    // Tolerance: the solver's Newton stops at a scaled residual of 1e-12, and the R3
+    // derivatives carry the recipe's rounding, 16 ε_mach/h ≈ 4e-11 absolute with h = 1e-4, i.e.
+    // ≈ 2e-9 relative on C_lp0 = 0.02. The amplitude is set by the small net damping, whose
+    // relative error it inherits (A ∝ the net damping over the nonlinear one, Eq. 19): a few
+    // 1e-9. 1e-7 leaves a margin of more than 10; ω is not set by the damping and is tighter.
+    assert_relative_eq!(c.amplitude, x[1], max_relative = 1e-7);
+    assert_relative_eq!(c.omega, x[0], max_relative = 1e-8);
+    assert_relative_eq!(c.g, x[2].hypot(x[3]), max_relative = 1e-7);
+    assert_relative_eq!(c.h, x[4].hypot(x[5]), max_relative = 1e-7);
+
     let d = &r.details[0];
-    // HB1 matches the 3-DOF simulation to 1 % in amplitude (spec §4.2).
+    // HB1 matches the 3-DOF simulation to 1 % in amplitude (docs/theory.md §4.2).
     assert!((d.simulation.amplitude_first_harmonic / c.amplitude - 1.0).abs() < 0.01);
     assert!(d.simulated_loop.is_some());
 }

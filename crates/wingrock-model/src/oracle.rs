@@ -1,5 +1,5 @@
 //! The aerodynamic oracle: the one interface through which the dynamics and the solver see
-//! aerodynamics (issue 4). Anything that gives body-axis coefficients at a state (α, β, p̄, r̄)
+//! aerodynamics. Anything that gives body-axis coefficients at a state (α, β, p̄, r̄)
 //! implements [`AerodynamicModel`]: the vortex-lattice model with vortex lift, user tables or
 //! polynomials of measured data.
 //!
@@ -7,7 +7,7 @@
 //! $\bar r = rb/2V$ with body-axis rates; $C_l$ positive right wing down; coefficients referred
 //! to the model's own reference values ($S$, $b$, $\bar c$).
 
-use crate::error::AeroError;
+use crate::error::ModelError;
 
 /// A quasi-steady aerodynamic state, body axes.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -43,10 +43,10 @@ pub struct Coefficients {
 ///
 /// Implementations must be deterministic and thread-safe (sweeps call them from rayon workers).
 /// The coefficients are *total* (not per-unit-rate) values, so damping derivatives built from
-/// them are secant slopes (spec FLAG N2).
+/// them are secant slopes (docs/theory.md §1.1).
 pub trait AerodynamicModel: Sync {
     /// Body-axis coefficients at `state`.
-    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, AeroError>;
+    fn coefficients(&self, state: &AeroState) -> Result<Coefficients, ModelError>;
 
     /// Reference span b used to nondimensionalise the rates and moments, length units.
     fn reference_span(&self) -> f64;
