@@ -563,6 +563,100 @@ impl UnsteadyLattice {
         })
     }
 
+    /// Steps 4–5 once $(\phi, p')$ at $n+1$ are known: the bound circulation, its rate, the loads,
+    /// and the commit of the new state.
+    fn conclude(
+        &self,
+        st: &mut State,
+        frozen: &Frozen,
+        (phi1, p1): (f64, f64),
+        beta: f64,
+        gamma1: &mut [f64],
+        gamma_dot: &mut [f64],
+    ) -> Result<Coefficients, UnsteadyError> {
+        let dt = self.options.time_step;
+        let (t1, step) = (st.t + dt, st.step + 1);
+        let vb1 = body_freestream(self.alpha, phi1, beta);
+        self.gamma_of(frozen, vb1, p1, gamma1);
+        gamma_rate(st, gamma1, gamma_dot, dt);
+        let (fv, mv) = self.force_moment(vb1, p1, gamma1, gamma_dot, frozen);
+        let coeffs = self.coefficients(fv, mv, phi1);
+        if !(coeffs.Cl.is_finite() && coeffs.CN.is_finite() && gamma1.iter().all(|g| g.is_finite())) {
+            return Err(UnsteadyError::NonFinite {
+                quantity: "bound circulation or loads",
+                step,
+                time: t1,
+            });
+        }
+        // commit step n+1; the newest wake rings take the edge rings' circulation when implicit
+        std::mem::swap(&mut st.gamma_prev, &mut st.gamma);
+        st.gamma.copy_from_slice(gamma1);
+        for sh in st.sheets.iter_mut() {
+            if !self.implicit(sh.kind) {
+                continue;
+            }
+            if let Some(front) = sh.gamma.front_mut() {
+                for (g, &r) in front.iter_mut().zip(&sh.edge_rings) {
+                    *g = gamma1[r];
+                }
+            }
+        }
+        if st.roll_history >= 1 {
+            st.phi_prev = st.phi;
+            st.p_prev = st.p;
+            st.roll_history += 1;
+        }
+        st.phi = phi1;
+        st.p = p1;
+        st.t = t1;
+        st.step = step;
+        Ok(coeffs)
+    }
+
+    /// Start a step-by-step march of a prescribed motion (free roll goes through [`Self::run`]).
+    pub fn begin(&self, motion: &Motion) -> Result<March, UnsteadyError> {
+        motion.validate()?;
+        if matches!(motion, Motion::FreeRoll(_)) {
+            return Err(UnsteadyError::InvalidInput {
+                field: "motion",
+                value: f64::NAN,
+                expected: "a prescribed motion for a step-by-step march (free roll runs with `run`)",
+            });
+        }
+        let n = self.lattice.len();
+        let (_, ref_span, _) = self.lattice.reference();
+        let (phi0, p0) = motion.prescribed(0.0, ref_span);
+        let guard = self.lattice.guard.iter().copied().fold(f64::INFINITY, f64::min);
+        Ok(March {
+            st: State {
+                step: 0,
+                t: 0.0,
+                phi: phi0,
+                p: p0,
+                phi_prev: phi0,
+                p_prev: 0.0,
+                roll_history: 0,
+                gamma: vec![0.0; n],
+                gamma_prev: vec![0.0; n],
+                sheets: self.new_sheets(),
+            },
+            scratch: Scratch::new(self.core, guard),
+            gamma1: vec![0.0; n],
+            gamma_dot: vec![0.0; n],
+        })
+    }
+
+    /// One time step of a prescribed motion: convect and shed the wake, solve the bound lattice,
+    /// compute the loads. Returns the time $tV/c_r$ reached and the coefficients there.
+    pub fn step(&self, march: &mut March, motion: &Motion) -> Result<(f64, Coefficients), UnsteadyError> {
+        let beta = motion.beta();
+        let (_, ref_span, _) = self.lattice.reference();
+        let frozen = self.advance_wake(&mut march.st, beta, &mut march.scratch)?;
+        let state = motion.prescribed(march.st.t + self.options.time_step, ref_span);
+        let c = self.conclude(&mut march.st, &frozen, state, beta, &mut march.gamma1, &mut march.gamma_dot)?;
+        Ok((march.st.t, c))
+    }
+
     /// Run `motion` for `duration` ($c_r/V$; for free roll the budget is the motion's own
     /// `hold + max_time`). `observer` is called after every step.
     pub fn run(
@@ -624,23 +718,6 @@ impl UnsteadyLattice {
             let frozen = self.advance_wake(&mut st, beta, &mut scratch)?;
             let t1 = st.t + dt;
             let step = st.step + 1;
-            // BDF2 for the circulation from the third step on. The first solution is the flow at
-            // t = 0+: the added-mass impulse of the sudden start is a delta function at t = 0 and
-            // is left out of the history (as in the Wagner problem), so the first step has no
-            // rate term and the second uses BDF1.
-            let bdf2_gamma = st.step >= 2;
-            let first = st.step == 0;
-            let gdot = |g1: &[f64], out: &mut [f64], gn: &[f64], gp: &[f64]| {
-                for i in 0..g1.len() {
-                    out[i] = if first {
-                        0.0
-                    } else if bdf2_gamma {
-                        (3.0 * g1[i] - 4.0 * gn[i] + gp[i]) / (2.0 * dt)
-                    } else {
-                        (g1[i] - gn[i]) / dt
-                    };
-                }
-            };
             let (phi1, p1) = match free {
                 Some(f) if t1 > f.hold + 0.5 * dt => {
                     if st.roll_history == 0 {
@@ -662,7 +739,7 @@ impl UnsteadyLattice {
                         let phi = phi_of(p);
                         let vb = body_freestream(self.alpha, phi, beta);
                         self.gamma_of(&frozen, vb, p, g1);
-                        gdot(g1, gd, &st.gamma, &st.gamma_prev);
+                        gamma_rate(&st, g1, gd, dt);
                         let (fv, mv) = self.force_moment(vb, p, g1, gd, &frozen);
                         let cl = self.coefficients(fv, mv, phi).Cl;
                         let acc = f.c1 * cl - f.c2 * p;
@@ -724,40 +801,7 @@ impl UnsteadyLattice {
                 Some(_) => (st.phi, 0.0),
                 None => motion.prescribed(t1, ref_span),
             };
-            let vb1 = body_freestream(self.alpha, phi1, beta);
-            self.gamma_of(&frozen, vb1, p1, &mut gamma1);
-            gdot(&gamma1, &mut gamma_dot, &st.gamma, &st.gamma_prev);
-            let (fv, mv) = self.force_moment(vb1, p1, &gamma1, &gamma_dot, &frozen);
-            let coeffs = self.coefficients(fv, mv, phi1);
-            if !(coeffs.Cl.is_finite() && coeffs.CN.is_finite() && gamma1.iter().all(|g| g.is_finite())) {
-                return Err(UnsteadyError::NonFinite {
-                    quantity: "bound circulation or loads",
-                    step,
-                    time: t1,
-                });
-            }
-            // commit step n+1; the newest wake rings take the edge rings' circulation
-            std::mem::swap(&mut st.gamma_prev, &mut st.gamma);
-            st.gamma.copy_from_slice(&gamma1);
-            for sh in st.sheets.iter_mut() {
-                if !self.implicit(sh.kind) {
-                    continue;
-                }
-                if let Some(front) = sh.gamma.front_mut() {
-                    for (g, &r) in front.iter_mut().zip(&sh.edge_rings) {
-                        *g = gamma1[r];
-                    }
-                }
-            }
-            if st.roll_history >= 1 {
-                st.phi_prev = st.phi;
-                st.p_prev = st.p;
-                st.roll_history += 1;
-            }
-            st.phi = phi1;
-            st.p = p1;
-            st.t = t1;
-            st.step = step;
+            let coeffs = self.conclude(&mut st, &frozen, (phi1, p1), beta, &mut gamma1, &mut gamma_dot)?;
             history.time.push(t1);
             history.phi.push(phi1);
             history.p.push(p1);
@@ -826,6 +870,40 @@ impl UnsteadyLattice {
             bound_shape: self.lattice.shape(),
             bound_gamma: st.gamma.clone(),
         }
+    }
+}
+
+/// The circulation rate $\dot\Gamma_{n+1}$: BDF2 from the third step on. The first solution is
+/// the flow at $t = 0^+$: the added-mass impulse of the sudden start is a delta function at
+/// $t = 0$ and is left out of the history (as in the Wagner problem), so the first step has no
+/// rate term and the second uses BDF1.
+fn gamma_rate(st: &State, g1: &[f64], out: &mut [f64], dt: f64) {
+    for i in 0..g1.len() {
+        out[i] = match st.step {
+            0 => 0.0,
+            1 => (g1[i] - st.gamma[i]) / dt,
+            _ => (3.0 * g1[i] - 4.0 * st.gamma[i] + st.gamma_prev[i]) / (2.0 * dt),
+        };
+    }
+}
+
+/// A step-by-step march of a prescribed motion ([`UnsteadyLattice::begin`]).
+pub struct March {
+    st: State,
+    scratch: Scratch,
+    gamma1: Vec<f64>,
+    gamma_dot: Vec<f64>,
+}
+
+impl March {
+    /// Time reached, $tV/c_r$.
+    pub fn time(&self) -> f64 {
+        self.st.t
+    }
+
+    /// Wake rings held.
+    pub fn wake_rings(&self) -> usize {
+        self.st.sheets.iter().map(|s| s.n_rings()).sum()
     }
 }
 
