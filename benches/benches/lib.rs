@@ -7,6 +7,7 @@ use criterion::{criterion_group, criterion_main};
 mod aero;
 mod core;
 mod sweep;
+mod unsteady;
 mod vortex_lift;
 
 criterion_group!(
@@ -14,6 +15,7 @@ criterion_group!(
     core::benches,
     aero::benches,
     vortex_lift::benches,
-    sweep::benches
+    sweep::benches,
+    unsteady::benches
 );
 criterion_main!(benches);

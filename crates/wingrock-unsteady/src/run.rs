@@ -152,6 +152,7 @@ pub struct UnsteadyLattice {
     alpha: f64,
 }
 
+#[derive(Clone)]
 struct State {
     step: usize,
     t: f64,
@@ -888,6 +889,7 @@ fn gamma_rate(st: &State, g1: &[f64], out: &mut [f64], dt: f64) {
 }
 
 /// A step-by-step march of a prescribed motion ([`UnsteadyLattice::begin`]).
+#[derive(Clone)]
 pub struct March {
     st: State,
     scratch: Scratch,
@@ -907,6 +909,7 @@ impl March {
     }
 }
 
+#[derive(Clone)]
 struct Scratch {
     all: SegmentSet,
     wake: SegmentSet,

@@ -1,0 +1,79 @@
+//! Unsteady vortex-lattice benchmarks: one time step of a 2 x 8 x 8 ring lattice (the 80° delta
+//! at α = 20°, leading-edge separation on) with a developed wake of about 1500 rings; the cost of
+//! one step against the wake size; and one free-to-roll run of the 80° delta at α = 30° at the
+//! default settings, to its verdict.
+//!
+//! Targets (issue): one step under 10 ms on two cores (goal 5 ms); the free-roll run under 60 s.
+
+use criterion::{BatchSize, BenchmarkId, Criterion};
+use std::hint::black_box;
+use wingrock_aero::{Geometry, LatticeSpec, MomentReference, ReferenceOverrides, Spacing, Wing};
+use wingrock_unsteady::{FreeRoll, Motion, RollInertia, UnsteadyLattice, UnsteadyOptions};
+
+fn delta80() -> Geometry {
+    Geometry::new(
+        Wing::delta(80f64.to_radians(), 1.0).expect("valid planform"),
+        None,
+        MomentReference::new(0.6, 0.0, 0.0).expect("finite"),
+        ReferenceOverrides::default(),
+    )
+    .expect("valid geometry")
+}
+
+/// A march with its wake developed to `rows` rows (`rows` x 32 rings on the 8 x 8 lattice).
+fn developed(rows: usize) -> (UnsteadyLattice, wingrock_unsteady::March, Motion) {
+    let dt = 0.0625;
+    let options = UnsteadyOptions {
+        time_step: dt,
+        wake_length: rows as f64 * dt,
+        max_wake_rings: 1_000_000,
+        ..UnsteadyOptions::default()
+    };
+    let lattice = UnsteadyLattice::new(&delta80(), &LatticeSpec::new(8, 8, Spacing::Uniform), 20f64.to_radians(), options)
+        .expect("valid lattice");
+    let motion = Motion::Impulsive { beta: 0.0 };
+    let mut march = lattice.begin(&motion).expect("prescribed motion");
+    for _ in 0..rows {
+        lattice.step(&mut march, &motion).expect("stable start");
+    }
+    (lattice, march, motion)
+}
+
+pub fn benches(c: &mut Criterion) {
+    let mut g = c.benchmark_group("unsteady");
+    g.sample_size(20);
+    let (lattice, march, motion) = developed(48);
+    g.bench_function("one step, 2x8x8 rings, 1536 wake rings", |b| {
+        b.iter_batched(
+            || march.clone(),
+            |mut m| black_box(lattice.step(&mut m, &motion).expect("step")),
+            BatchSize::LargeInput,
+        )
+    });
+    for rings in [512usize, 1024, 2048, 4096, 8192] {
+        let (lattice, march, motion) = developed(rings / 32);
+        g.bench_with_input(BenchmarkId::new("one step by wake rings", rings), &rings, |b, _| {
+            b.iter_batched(
+                || march.clone(),
+                |mut m| black_box(lattice.step(&mut m, &motion).expect("step")),
+                BatchSize::LargeInput,
+            )
+        });
+    }
+    g.sample_size(10);
+    let lattice = UnsteadyLattice::new(
+        &delta80(),
+        &LatticeSpec::new(8, 8, Spacing::Uniform),
+        30f64.to_radians(),
+        UnsteadyOptions::default(),
+    )
+    .expect("valid lattice");
+    // the representative free-to-roll model: c_r = 1 ft, Ixx = 2.7e-4 slug ft^2, 50 ft/s, sea level
+    let (s, b, _) = lattice.lattice().reference();
+    let inertia = RollInertia::from_dimensional(0.002377, 50.0, 2.7e-4, 0.0, s, b, 1.0).expect("valid");
+    let motion = Motion::FreeRoll(FreeRoll::new(5f64.to_radians(), inertia));
+    g.bench_function("free-roll run, 80-deg delta, alpha 30, defaults", |bch| {
+        bch.iter(|| black_box(lattice.run(&motion, 0.0, None).map(|o| o.stats.steps)))
+    });
+    g.finish();
+}
