@@ -8,3 +8,4 @@ mod simulate;
 mod support;
 mod sweep;
 mod sweep_bad_input;
+mod unsteady;

@@ -1,0 +1,109 @@
+//! `wingrock unsteady`: the three motions through the binary, the JSON contract, and one-line
+//! errors that name the key.
+
+use crate::support::{fixture, run, run_json, temp_case};
+
+/// A small, fast case: 2 x 2 panels per semispan and a short wake keep each run well under a
+/// second in the test profile.
+const SMALL: &str = r#"name = "small delta"
+[geometry]
+planform = "delta"
+sweep_deg = 80.0
+root_chord = 1.0
+moment_ref_x = 0.6
+[lattice]
+n_span = 2
+n_chord = 2
+[mass]
+Ixx = 2.7e-4
+[flight]
+speed = 50.0
+density = 0.002377
+alpha_deg = 20.0
+[unsteady]
+time_step = 0.25
+wake_length = 1.0
+duration = 2.0
+"#;
+
+#[test]
+fn impulsive_json_has_the_contract_keys() {
+    let path = temp_case("unsteady_small", SMALL);
+    let v = run_json(&["unsteady", path.to_str().unwrap(), "--motion", "impulsive", "--json"]);
+    assert_eq!(v["motion"], "impulsive");
+    assert_eq!(v["status"], "completed");
+    let n = v["time"].as_array().unwrap().len();
+    // duration 2 at a step of 0.25: eight steps plus t = 0
+    assert_eq!(n, 9);
+    for key in ["phi_deg", "CL", "Cl"] {
+        assert_eq!(v[key].as_array().unwrap().len(), n, "{key}");
+    }
+    assert!(v["CL"][n - 1].as_f64().unwrap() > 0.0);
+}
+
+#[test]
+fn forced_roll_runs_its_cycles() {
+    let path = temp_case("unsteady_forced", SMALL);
+    let v = run_json(&["unsteady", path.to_str().unwrap(), "--motion", "forced-roll", "--json"]);
+    assert_eq!(v["status"], "completed");
+    let phi: Vec<f64> = v["phi_deg"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    // the default amplitude is 10 deg: the prescribed motion reaches it to within the sampling
+    let max = phi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    assert!((max - 10.0).abs() < 0.05, "max phi {max}");
+}
+
+#[test]
+fn free_roll_reports_a_verdict_and_period_keys() {
+    let text = format!("{SMALL}max_time = 60.0\n");
+    let path = temp_case("unsteady_free", &text);
+    let v = run_json(&["unsteady", path.to_str().unwrap(), "--motion", "free-roll", "--json"]);
+    let status = v["status"].as_str().unwrap();
+    assert!(["limit_cycle", "decays", "diverges", "unsettled"].contains(&status), "{status}");
+    for key in ["amplitude_deg", "period", "period_s"] {
+        assert!(v.get(key).is_some(), "{key}");
+    }
+}
+
+#[test]
+fn out_dir_gets_history_and_plots() {
+    let path = temp_case("unsteady_out", SMALL);
+    let dir = std::env::temp_dir().join(format!("wingrock_unsteady_out_{}", std::process::id()));
+    let o = run(&["unsteady", path.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["history.csv", "result.json", "wake.json", "history.svg", "loop.svg", "wake_top.svg", "wake_rear.svg"] {
+        assert!(dir.join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 10);
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+#[test]
+fn bad_input_is_one_line_naming_the_key() {
+    for (extra, key) in [
+        ("time_step = 2.0\n", "time_step"),
+        ("wake_length = -1.0\n", "wake_length"),
+        ("motion = \"wobble\"\n", "motion"),
+        ("unknown_key = 1\n", "unknown_key"),
+        ("core_fraction = nan\n", "core_fraction"),
+    ] {
+        let text = format!("{SMALL}{extra}");
+        let path = temp_case("unsteady_bad", &text);
+        let o = run(&["unsteady", path.to_str().unwrap()]);
+        assert!(!o.status.success());
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(err.contains(key), "{err} should name {key}");
+        assert!(o.stdout.is_empty());
+    }
+}
+
+#[test]
+fn the_fixtures_parse() {
+    for f in ["delta80_unsteady.toml", "delta76_unsteady.toml"] {
+        // a zero-length run is refused with the duration named, after the whole case parsed
+        let o = run(&["unsteady", fixture(f).to_str().unwrap(), "--motion", "impulsive", "--alpha-deg", "100"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("alpha_deg"), "{f}: {err}");
+    }
+}
