@@ -95,6 +95,7 @@ fn the_graph_is_the_workspace() {
         "wingrock-solver",
         "wingrock-aero",
         "wingrock-sweep",
+        "wingrock-unsteady",
         "wingrock-cli",
     ] {
         assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
@@ -156,6 +157,19 @@ fn dynamics_and_the_model_interface_are_leaves() {
     for heavy in ["faer", "nalgebra", "rayon"] {
         assert!(!model.contains(heavy), "the interface crate links {heavy}");
     }
+}
+
+/// The unsteady lattice builds on the planforms, panels and kernels of the aero crate only; the
+/// coupled loop lives in it, so nothing of the solver, sweep or CLI may come in.
+#[test]
+fn unsteady_builds_only_on_aero() {
+    let g = workspace();
+    let linked = closure(&g, "wingrock-unsteady");
+    assert_eq!(
+        wingrock(&linked),
+        BTreeSet::from(["wingrock-aero", "wingrock-model"]),
+        "wingrock-unsteady links {linked:?}"
+    );
 }
 
 #[test]
