@@ -71,7 +71,21 @@ pub struct IntegratorStats {
     pub rejected: usize,
     /// Right-hand-side evaluations.
     pub evaluations: usize,
+    /// Consecutive accepted steps, up to now, for which the stiffness test of `dopri5.f`
+    /// (HNW I §IV.2, see [`STIFFNESS_HLAMBDA`]) held; 0 once it has failed
+    /// [`NON_STIFF_RESET`] times in a row.
+    pub stiff_steps: usize,
 }
+
+/// The stiffness test of `dopri5.f` (Hairer & Wanner, *Solving ODEs II*, §IV.2): with
+/// $h\lambda \approx h\,\lVert k_7 - k_6\rVert / \lVert y_1 - y_6\rVert$ (both stages at $t + h$) an
+/// estimate of $h$ times the dominant eigenvalue of the Jacobian, a value above 3.25 means the
+/// step sits at the boundary of DOPRI5's stability region (which crosses the negative real
+/// axis at ≈ 3.3): the step size is set by stability, not accuracy.
+pub const STIFFNESS_HLAMBDA: f64 = 3.25;
+/// After this many consecutive accepted steps failing the stiffness test, the stiff-step
+/// count is reset (the value of `dopri5.f`).
+pub const NON_STIFF_RESET: usize = 6;
 
 /// The continuous extension of one accepted step on $[t_0, t_0 + h]$.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -322,6 +336,8 @@ pub struct Dopri5<'a, S: OdeSystem<N>, const N: usize> {
     last_rejected: bool,
     last: DenseStep<N>,
     stats: IntegratorStats,
+    /// Consecutive accepted steps failing the stiffness test.
+    non_stiff: usize,
 }
 
 impl<'a, S: OdeSystem<N>, const N: usize> Dopri5<'a, S, N> {
@@ -365,6 +381,7 @@ impl<'a, S: OdeSystem<N>, const N: usize> Dopri5<'a, S, N> {
                 evaluations: 1,
                 ..Default::default()
             },
+            non_stiff: 0,
         };
         s.h = match opts.h_init {
             Some(h) => h.min(opts.h_max),
@@ -530,6 +547,20 @@ impl<'a, S: OdeSystem<N>, const N: usize> Dopri5<'a, S, N> {
                 self.err_old_beta = (BETA * ln_err.max(1e-4f64.ln())).exp();
                 self.last_rejected = false;
                 self.stats.accepted += 1;
+                let (mut num, mut den) = (0.0, 0.0);
+                for i in 0..N {
+                    num += (k7[i] - k6[i]).powi(2);
+                    den += (y_new[i] - y6[i]).powi(2);
+                }
+                if den > 0.0 && h * (num / den).sqrt() > STIFFNESS_HLAMBDA {
+                    self.non_stiff = 0;
+                    self.stats.stiff_steps += 1;
+                } else {
+                    self.non_stiff += 1;
+                    if self.non_stiff >= NON_STIFF_RESET {
+                        self.stats.stiff_steps = 0;
+                    }
+                }
 
                 let ydiff: [f64; N] = std::array::from_fn(|i| y_new[i] - y[i]);
                 let bspl: [f64; N] = std::array::from_fn(|i| h * k1[i] - ydiff[i]);

@@ -67,6 +67,7 @@ use crate::error::{DynamicsError, finite, positive};
 use crate::integrate::{Crossing, DenseStep, Dopri5, Event, IntegratorOptions, OdeSystem, find_crossings};
 use serde::Serialize;
 use std::f64::consts::{FRAC_PI_2, TAU};
+use std::time::{Duration, Instant};
 
 /// Options of [`simulate_roll`] and [`simulate_3dof`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -81,7 +82,33 @@ pub struct SimOptions {
     pub max_cycles: usize,
     /// Stop (unsettled, [`StopReason::MaxTime`]) after this much simulated time, s.
     pub max_time: f64,
+    /// Work budget: stop ([`StopReason::StepBudget`]) after this many integrator steps
+    /// (accepted + rejected). Simulated time and cycles do not bound work on their own: a
+    /// stiff case takes arbitrarily many steps per second of simulated time.
+    pub max_steps: usize,
+    /// Wall-clock budget of one run: stop ([`StopReason::WallBudget`]) when it is exceeded
+    /// (checked every [`WALL_CHECK_STEPS`] steps). `None` (the default) keeps runs
+    /// deterministic; the step budget bounds them anyway.
+    pub max_wall: Option<Duration>,
 }
+
+/// Default [`SimOptions::max_steps`]: 20 000 cycles (the default `max_cycles`) at ~150 steps per
+/// cycle (the default tolerances) is 3·10⁶ steps; 10⁷ leaves a factor 3 for tighter tolerances
+/// (steps scale as rtol^{-1/5}: ×2.5 at rtol 1e-12). At ≈ 0.1–0.5 µs per step (1-DOF to 3-DOF,
+/// release build) that is a few seconds at most.
+pub const DEFAULT_MAX_STEPS: usize = 10_000_000;
+
+/// The wall clock is read every this many steps (reading it costs about as much as a step).
+pub const WALL_CHECK_STEPS: usize = 1024;
+
+/// Consecutive accepted steps at DOPRI5's stability limit (the `dopri5.f` stiffness test,
+/// [`crate::integrate::STIFFNESS_HLAMBDA`]) after which a run stops as
+/// [`StopReason::Stiff`]. A cycle takes ~150 steps at the default tolerances and ~10³ at rtol
+/// 1e-14; 10⁵ steps in a row whose size is set by a fast decaying mode, not by the accuracy of
+/// the motion being measured, mean the explicit method would need orders of magnitude more
+/// work than the measurement (issue 13: `Cl_p0 = -1e5` asks for ~10¹¹ steps). A motion that
+/// settles or comes to rest earlier is unaffected.
+pub const STIFF_STEPS_MAX: usize = 100_000;
 
 impl Default for SimOptions {
     /// `rtol` 1e-10 keeps the per-cycle measurement noise (~1e-9 relative) far below
@@ -98,6 +125,8 @@ impl Default for SimOptions {
             settle_tol: 1e-6,
             max_cycles: 20_000,
             max_time: 1e6,
+            max_steps: DEFAULT_MAX_STEPS,
+            max_wall: None,
         }
     }
 }
@@ -112,6 +141,11 @@ pub enum Verdict {
     Decays,
     /// The motion grows beyond [`DIVERGENCE_ROLL`] (or [`DIVERGENCE_SIDESLIP`]).
     Diverges,
+    /// No verdict has evidence: the run ended before amplitude and period settled (and the
+    /// amplitudes do not extrapolate to zero), on a work budget or stiffness, or the settled
+    /// amplitude is below [`LimitCycleMeasurement::amplitude_floor`]. The [`StopReason`] and
+    /// the measured numbers say which.
+    Unresolved,
 }
 
 /// Why a simulation ended (module docs, "Verdicts").
@@ -130,6 +164,13 @@ pub enum StopReason {
     MaxCycles,
     /// `max_time` reached before any of the above (unsettled).
     MaxTime,
+    /// [`SimOptions::max_steps`] integrator steps before any of the above (unsettled).
+    StepBudget,
+    /// [`SimOptions::max_wall`] exceeded before any of the above (unsettled).
+    WallBudget,
+    /// [`STIFF_STEPS_MAX`] consecutive steps at the explicit method's stability limit: the
+    /// case is stiff (a fast decaying mode next to the slow motion), unsettled.
+    Stiff,
 }
 
 /// A first-harmonic ratio $\hat X/\hat\varphi$ of a limit cycle.
@@ -149,7 +190,8 @@ pub struct ModeRatio {
 pub struct LimitCycleMeasurement {
     /// The long-run behaviour.
     pub verdict: Verdict,
-    /// `false` when the run ended (at `max_cycles` or `max_time`) before reaching a verdict:
+    /// `false` when the run ended (at `max_cycles`, `max_time`, a work budget or on
+    /// stiffness) before reaching a verdict:
     /// amplitude and period settled to `settle_tol`, the motion decayed below
     /// [`DECAY_FRACTION`], or it crossed a divergence bound.
     pub settled: bool,
@@ -171,6 +213,22 @@ pub struct LimitCycleMeasurement {
     pub beta_over_phi: Option<ModeRatio>,
     /// $\hat\psi/\hat\varphi$ of the last cycle, $\psi$ minus its linear drift (3-DOF only).
     pub psi_over_phi: Option<ModeRatio>,
+    /// Integrator steps taken (accepted + rejected).
+    pub steps: usize,
+    /// The smallest half-range amplitude, rad, that a settled run reports as a
+    /// [`Verdict::LimitCycle`]: [`amplitude_floor`] of the options.
+    pub amplitude_floor: f64,
+}
+
+/// The amplitude floor of a limit-cycle verdict, rad: $100\,a_{tol}/\text{settle\_tol}$.
+///
+/// Cycle-to-cycle changes below the integration noise $100\,(r_{tol}|A| + a_{tol})$ count as
+/// zero in the settling test (module docs, "Settling"), so an amplitude below
+/// $100\,a_{tol}/\text{settle\_tol}$ can look settled to `settle_tol` on noise alone: its
+/// settling is not evidence. At the defaults this is 1e-4 rad (0.0057°), far below any
+/// wing-rock amplitude and far above the noise.
+pub fn amplitude_floor(opts: &SimOptions) -> f64 {
+    100.0 * opts.atol / opts.settle_tol
 }
 
 /// Roll angle beyond which the motion is declared divergent (a full revolution), rad.
@@ -270,6 +328,13 @@ fn validate(opts: &SimOptions) -> Result<(), DynamicsError> {
             field: "sim.max_cycles",
             value: 0.0,
             expected: "at least 1 cycle",
+        });
+    }
+    if opts.max_steps == 0 {
+        return Err(DynamicsError::InvalidInput {
+            field: "sim.max_steps",
+            value: 0.0,
+            expected: "at least 1 integrator step",
         });
     }
     Ok(())
@@ -380,8 +445,9 @@ fn run<S: OdeSystem<N>, const N: usize>(
         atol: opts.atol,
         h_max: f64::INFINITY,
         h_init: None,
-        max_steps: usize::MAX,
+        max_steps: opts.max_steps,
     };
+    let started = Instant::now();
     let mut solver = Dopri5::new(sys, 0.0, y0, iopts)?;
     let f0 = *solver.f();
     let mut max_rate = [0.0f64; N];
@@ -402,7 +468,34 @@ fn run<S: OdeSystem<N>, const N: usize>(
     let mut excursion = 0.0f64;
 
     let outcome = loop {
-        let step = *solver.step()?;
+        let stats = solver.stats();
+        let steps_taken = stats.accepted + stats.rejected;
+        let budget_stop = if steps_taken >= opts.max_steps {
+            Some(StopReason::StepBudget)
+        } else if stats.stiff_steps >= STIFF_STEPS_MAX {
+            Some(StopReason::Stiff)
+        } else if steps_taken % WALL_CHECK_STEPS == 0 && opts.max_wall.is_some_and(|w| started.elapsed() > w) {
+            Some(StopReason::WallBudget)
+        } else {
+            None
+        };
+        if let Some(stop) = budget_stop {
+            break Outcome {
+                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
+                stop,
+            };
+        }
+        let step = match solver.step() {
+            Ok(s) => *s,
+            // Rejected steps inside one call count against the budget too.
+            Err(DynamicsError::TooManySteps { .. }) => {
+                break Outcome {
+                    verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
+                    stop: StopReason::StepBudget,
+                };
+            }
+            Err(e) => return Err(e),
+        };
         let y = *solver.y();
         let t = solver.t();
         let diverged = y[ch.phi].abs() > DIVERGENCE_ROLL || ch.beta.is_some_and(|b| y[b].abs() > DIVERGENCE_SIDESLIP);
@@ -489,13 +582,9 @@ fn run<S: OdeSystem<N>, const N: usize>(
         excursion = excursion.max((y[ch.phi] - y0[ch.phi]).abs());
         let rest_fraction = (REST_NOISE_FACTOR * opts.atol / excursion).clamp(REST_FRACTION, REST_FRACTION_MAX);
         let mut at_rest = true;
-        let mut rate_fraction = 0.0f64;
         for &i in ch.rest {
             max_rate[i] = max_rate[i].max(f[i].abs());
             at_rest &= f[i].abs() <= rest_fraction * max_rate[i];
-            if max_rate[i] > 0.0 {
-                rate_fraction = rate_fraction.max(f[i].abs() / max_rate[i]);
-            }
         }
         if at_rest {
             break Outcome {
@@ -504,25 +593,34 @@ fn run<S: OdeSystem<N>, const N: usize>(
             };
         }
         if t >= opts.max_time {
-            let verdict = if amps.is_empty() {
-                // No complete cycle: a creep, classified by whether every rate has fallen from
-                // its largest value (slowing down) or one is still at it (still growing).
-                if rate_fraction < 1.0 {
-                    Verdict::Decays
-                } else {
-                    Verdict::Diverges
-                }
-            } else {
-                unsettled_cycle_verdict(&amps)
-            };
             break Outcome {
-                verdict,
+                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
                 stop: StopReason::MaxTime,
             };
         }
     };
 
-    let settled = !matches!(outcome.stop, StopReason::MaxCycles | StopReason::MaxTime);
+    let settled = !matches!(
+        outcome.stop,
+        StopReason::MaxCycles | StopReason::MaxTime | StopReason::StepBudget | StopReason::WallBudget | StopReason::Stiff
+    );
+    let floor = amplitude_floor(opts);
+    let mut outcome = outcome;
+    // A limit-cycle verdict needs evidence: a settled amplitude above the floor and a resolved
+    // (finite, positive) period. Otherwise the motion is unresolved.
+    if outcome.verdict == Verdict::LimitCycle {
+        let resolved = last_cycle.is_some_and(|c| {
+            let period = c.t_b - c.t_a;
+            0.5 * (c.phi_max - c.phi_min) >= floor && period.is_finite() && period > 0.0
+        });
+        if !resolved {
+            outcome.verdict = Verdict::Unresolved;
+        }
+    }
+    let steps = {
+        let st = solver.stats();
+        st.accepted + st.rejected
+    };
     let (cycles, time, y) = (amps.len(), solver.t(), *solver.y());
     let base = LimitCycleMeasurement {
         verdict: outcome.verdict,
@@ -536,6 +634,8 @@ fn run<S: OdeSystem<N>, const N: usize>(
         time,
         beta_over_phi: None,
         psi_over_phi: None,
+        steps,
+        amplitude_floor: floor,
     };
     Ok(match last_cycle {
         Some(c) => {
@@ -554,26 +654,48 @@ fn run<S: OdeSystem<N>, const N: usize>(
     })
 }
 
-/// The verdict of a run stopped at `max_cycles` or `max_time` with cycles measured:
-/// [`Verdict::Decays`] when the last three amplitudes fall and their geometric (Aitken)
-/// extrapolation $a_\infty = a_n + d_n r/(1 - r)$, $r = d_n/d_{n-1}$, lies below a tenth of
-/// $a_n$ (a decay towards zero rather than an approach to a cycle of comparable size),
-/// otherwise [`Verdict::LimitCycle`] (growing, or converging to a nonzero amplitude).
+/// The verdict of a run stopped before settling (cycles, time, a budget or stiffness).
+///
+/// Without a complete cycle the motion is a creep, classified by whether every rate has fallen
+/// from its largest value (slowing down: [`Verdict::Decays`]) or one is still at it (still
+/// growing: [`Verdict::Diverges`]). With cycles, [`unsettled_cycle_verdict`].
+fn unsettled_verdict<const N: usize>(amps: &[f64], max_rate: &[f64; N], f: &[f64; N], ch: &Channels) -> Verdict {
+    if !amps.is_empty() {
+        return unsettled_cycle_verdict(amps);
+    }
+    let rate_fraction = ch
+        .rest
+        .iter()
+        .filter(|&&i| max_rate[i] > 0.0)
+        .map(|&i| f[i].abs() / max_rate[i])
+        .fold(0.0f64, f64::max);
+    if rate_fraction < 1.0 {
+        Verdict::Decays
+    } else {
+        Verdict::Diverges
+    }
+}
+
+/// The verdict of an unsettled run with cycles measured: [`Verdict::Decays`] when the last
+/// three amplitudes fall and their geometric (Aitken) extrapolation
+/// $a_\infty = a_n + d_n r/(1 - r)$, $r = d_n/d_{n-1}$, lies below a tenth of $a_n$ (a decay
+/// towards zero rather than an approach to a cycle of comparable size), otherwise
+/// [`Verdict::Unresolved`]: an unsettled amplitude is no evidence of a limit cycle.
 fn unsettled_cycle_verdict(amps: &[f64]) -> Verdict {
     let n = amps.len();
     if n < 3 {
-        return Verdict::LimitCycle;
+        return Verdict::Unresolved;
     }
     let (d1, d2) = (amps[n - 2] - amps[n - 3], amps[n - 1] - amps[n - 2]);
     if d1 >= 0.0 || d2 >= 0.0 {
-        return Verdict::LimitCycle;
+        return Verdict::Unresolved;
     }
     let r = d2 / d1;
     let heading_to_zero = r >= 1.0 || amps[n - 1] + d2 * r / (1.0 - r) < 0.1 * amps[n - 1];
     if heading_to_zero {
         Verdict::Decays
     } else {
-        Verdict::LimitCycle
+        Verdict::Unresolved
     }
 }
 

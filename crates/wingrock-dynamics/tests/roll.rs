@@ -202,7 +202,8 @@ fn unsettled_run_is_flagged() {
         ..Default::default()
     };
     let r = simulate_roll(&m, 0.05, 0.0, &opts).unwrap();
-    assert_eq!((r.verdict, r.settled, r.cycles), (Verdict::LimitCycle, false, 10));
+    // Issue 13: an amplitude that has not settled is no evidence of a limit cycle.
+    assert_eq!((r.verdict, r.settled, r.cycles), (Verdict::Unresolved, false, 10));
     let opts = SimOptions {
         max_time: 5.0,
         ..Default::default()

@@ -48,6 +48,27 @@ pub enum SolverError {
     /// The aerodynamic model failed (or was asked for a state outside its tables).
     #[error("aerodynamics: {0}")]
     Aero(#[from] AeroError),
+    /// An entry of the 4×4 lateral linearization is infinite or NaN: the case's derivatives,
+    /// dynamic pressure and inertias overflow `f64` when combined.
+    #[error(
+        "the lateral linearization entry {entry} = {value} is not finite: expected the case's derivatives times q-bar S b / I (or q-bar S / (m V)) to stay within f64 range"
+    )]
+    NonFiniteLinearization {
+        /// The entry and the case keys it comes from.
+        entry: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// The QR iteration for the 4×4 eigenvalues did not converge within its cap.
+    #[error(
+        "the 4x4 lateral eigenvalues did not converge within {max_iterations} QR iterations (largest matrix entry {largest_entry:.3e} 1/s^2): expected derivatives whose products with q-bar S b / I span fewer decades"
+    )]
+    EigenvaluesNotConverged {
+        /// The iteration cap ([`crate::onset::EIGEN_MAX_ITERATIONS`]).
+        max_iterations: usize,
+        /// The largest |entry| of the matrix.
+        largest_entry: f64,
+    },
     /// The refinement of an onset angle of attack did not converge.
     #[error(
         "onset alpha between {alpha_low} and {alpha_high} rad not refined after {iterations} Brent iterations (bracket width {width:e} rad)"

@@ -338,7 +338,9 @@ impl HarmonicBalance {
     pub fn linear_modes(&self, opts: &HarmonicBalanceOptions) -> Vec<ModePoint> {
         let d = &self.barred;
         let mut modes = Vec::new();
-        for (re, im) in lateral_eigenvalues(d) {
+        // A linearization without eigenvalues (overflow, QR cap) has no modes to continue from;
+        // `predict` reports that error from its own onset computation.
+        for (re, im) in lateral_eigenvalues(d).unwrap_or_default() {
             if !exceeds(im, 1e-9 * self.omega_ref) {
                 continue;
             }

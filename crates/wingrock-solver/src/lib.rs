@@ -38,7 +38,7 @@ pub use error::SolverError;
 pub use harmonic_balance::{HarmonicBalance, HarmonicBalanceOptions, ModePoint};
 pub use onset::{lateral_matrix, linear_stability_3dof, linear_stability_roll};
 pub use onset_alpha::{Criticality, OnsetAlpha, OnsetCriterion, OnsetOptions, OnsetReport, OnsetSample, onset_alpha};
-pub use outcome::{LimitCycle, LinearStability, NoLimitCycleReason, Outcome, Prediction};
+pub use outcome::{LimitCycle, LinearStability, NoLimitCycleReason, Outcome, Prediction, admissible};
 pub use outer_iteration::{
     BetaUpdate, OuterIteration, OuterIterationOptions, OuterOutcome, OuterStep, outer_iteration,
 };

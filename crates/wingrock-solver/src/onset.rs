@@ -19,6 +19,7 @@
 use crate::error::SolverError;
 use crate::outcome::LinearStability;
 use nalgebra::Matrix4;
+use nalgebra::linalg::Schur;
 use wingrock_dynamics::{BarredDerivatives, RollModel};
 
 /// The 4×4 linearization of Eqs. 12–14 on $(\beta, \varphi, p, \dot\psi)$ (rad, rad, rad/s, rad/s).
@@ -31,18 +32,63 @@ pub fn lateral_matrix(b: &BarredDerivatives) -> Matrix4<f64> {
     )
 }
 
+/// Cap on the shifted-QR iterations of the 4×4 real Schur decomposition behind
+/// [`lateral_eigenvalues`]. Francis' double-shift QR deflates a 4×4 in about 2–3 iterations per
+/// eigenvalue (Golub & Van Loan §7.5.6: ~2 per eigenvalue on average), so ten or so suffice
+/// for every valid case; 1000 is two orders of magnitude of margin and still costs well under
+/// a millisecond. Without a cap nalgebra iterates forever on a matrix whose entries span ~300
+/// decades (issue 13: `Cn_beta = 1e308`).
+pub const EIGEN_MAX_ITERATIONS: usize = 1000;
+
+/// Names of the entries of [`lateral_matrix`], row-major, as the user's derivatives enter them.
+const LATERAL_ENTRY_NAMES: [[&str; 4]; 4] = [
+    ["Y_beta (from CY_beta)", "Y_phi (from gravity, speed, theta_deg)", "Y_p (from CY_p)", "Y_r (from CY_r)"],
+    ["", "", "", ""],
+    ["L_beta (from Cl_beta, Cn_beta)", "", "L_p0 (from Cl_p0, Cn_p0)", "L_r (from Cl_r, Cn_r)"],
+    ["N_beta (from Cl_beta, Cn_beta)", "", "N_p0 (from Cl_p0, Cn_p0)", "N_r (from Cl_r, Cn_r)"],
+];
+
 /// Eigenvalues of [`lateral_matrix`] (re, im), 1/s.
-pub fn lateral_eigenvalues(b: &BarredDerivatives) -> Vec<(f64, f64)> {
-    lateral_matrix(b)
-        .complex_eigenvalues()
-        .iter()
-        .map(|z| (z.re, z.im))
-        .collect()
+///
+/// Fails with [`SolverError::NonFiniteLinearization`] when an entry overflowed (e.g. a
+/// derivative near `f64::MAX` times q̄Sb/I), and with [`SolverError::EigenvaluesNotConverged`]
+/// after [`EIGEN_MAX_ITERATIONS`] QR iterations: never a number from an unconverged
+/// decomposition, never an open-ended loop.
+pub fn lateral_eigenvalues(b: &BarredDerivatives) -> Result<Vec<(f64, f64)>, SolverError> {
+    let m = lateral_matrix(b);
+    for i in 0..4 {
+        for k in 0..4 {
+            let v = m[(i, k)];
+            if !v.is_finite() {
+                return Err(SolverError::NonFiniteLinearization {
+                    entry: LATERAL_ENTRY_NAMES[i][k],
+                    value: v,
+                });
+            }
+        }
+    }
+    let schur = Schur::try_new(m, f64::EPSILON, EIGEN_MAX_ITERATIONS).ok_or(
+        SolverError::EigenvaluesNotConverged {
+            max_iterations: EIGEN_MAX_ITERATIONS,
+            largest_entry: m.amax(),
+        },
+    )?;
+    let eig: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
+    // A converged decomposition of a finite matrix can still overflow in the 2×2 blocks'
+    // discriminants; an infinite eigenvalue is no answer either.
+    if eig.iter().any(|&(re, im)| !(re.is_finite() && im.is_finite())) {
+        return Err(SolverError::EigenvaluesNotConverged {
+            max_iterations: EIGEN_MAX_ITERATIONS,
+            largest_entry: m.amax(),
+        });
+    }
+    Ok(eig)
 }
 
-/// Linear stability of the 3-DOF origin (the 4×4 eigenvalues).
-pub fn linear_stability_3dof(b: &BarredDerivatives) -> LinearStability {
-    LinearStability::from_eigenvalues(lateral_eigenvalues(b))
+/// Linear stability of the 3-DOF origin (the 4×4 eigenvalues); the errors of
+/// [`lateral_eigenvalues`].
+pub fn linear_stability_3dof(b: &BarredDerivatives) -> Result<LinearStability, SolverError> {
+    lateral_eigenvalues(b).map(LinearStability::from_eigenvalues)
 }
 
 /// Linear stability of a 1-DOF roll model $\ddot\varphi = F(\varphi, \dot\varphi)$ about its

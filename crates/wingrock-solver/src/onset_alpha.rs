@@ -257,6 +257,7 @@ impl Context {
             OnsetCriterion::LateralEigenvalues => {
                 let b = BarredDerivatives::from_case(case);
                 lateral_eigenvalues(&b)
+                    .ok()?
                     .into_iter()
                     .filter(|&(re, im)| im > 0.0 && re.is_finite())
                     .max_by(|x, y| x.0.total_cmp(&y.0))

@@ -8,6 +8,7 @@
 
 use crate::predict::{Dof, Method};
 use serde::Serialize;
+use crate::exceeds;
 use std::fmt;
 
 /// One limit cycle (a periodic roll oscillation about the symmetric trim).
@@ -42,6 +43,33 @@ pub struct LimitCycle {
     pub iterations: usize,
     /// Final residual of the method's equations (relative, dimensionless; 0 for closed forms).
     pub residual: f64,
+}
+
+/// The one admissibility rule for a limit cycle, used by every command (`predict`, `sweep`
+/// through the outer iteration): amplitude in $(0, \pi/2]$ rad and a finite positive period
+/// (and frequency). Beyond 90° of bank the small-angle models of Eqs. 5 and 12–14 mean
+/// nothing; a zero, negative or non-finite number is no cycle.
+///
+/// `Err` says in words which condition failed, with the value in rad and deg.
+pub fn admissible(c: &LimitCycle) -> Result<(), String> {
+    let a = c.amplitude;
+    if !(a.is_finite() && a > 0.0) {
+        return Err(format!("A = {a:.6e} rad is not a finite amplitude > 0"));
+    }
+    if exceeds(a, crate::AMPLITUDE_MAX) {
+        return Err(format!(
+            "A = {a:.4} rad ({:.1} deg) exceeds {:.4} rad (90 deg), beyond which the small-angle models mean nothing",
+            a.to_degrees(),
+            crate::AMPLITUDE_MAX
+        ));
+    }
+    if !(c.period.is_finite() && c.period > 0.0 && c.omega.is_finite() && c.omega > 0.0) {
+        return Err(format!(
+            "period P = {:.6e} s (Omega = {:.6e} rad/s) is not finite and > 0",
+            c.period, c.omega
+        ));
+    }
+    Ok(())
 }
 
 /// Why there is no limit cycle: the condition that failed and its value.
@@ -81,6 +109,10 @@ pub enum NoLimitCycleReason {
 impl fmt::Display for NoLimitCycleReason {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
+            Self::AmplitudeNotPositive { amplitude } if !amplitude.is_finite() => write!(
+                f,
+                "no finite amplitude (A = {amplitude}): the nonlinear damping that would limit the motion vanishes"
+            ),
             Self::AmplitudeNotPositive { amplitude } => write!(
                 f,
                 "A <= 0 (A = {amplitude:.6} rad = {:.3} deg): the linear and nonlinear damping have the same sign",
@@ -131,6 +163,36 @@ impl Outcome {
         } else {
             cycles.sort_by(|a, b| a.amplitude.total_cmp(&b.amplitude));
             Self::LimitCycles(cycles)
+        }
+    }
+
+    /// Apply [`admissible`] to every cycle: inadmissible ones are dropped, and when none is
+    /// left the outcome is [`NoAdmissibleRoot`](NoLimitCycleReason::NoAdmissibleRoot) listing
+    /// why each was rejected.
+    pub fn admissible_only(self) -> Self {
+        match self {
+            Self::LimitCycles(cycles) => {
+                let n = cycles.len();
+                let mut rejected = Vec::new();
+                let kept: Vec<LimitCycle> = cycles
+                    .into_iter()
+                    .filter(|c| match admissible(c) {
+                        Ok(()) => true,
+                        Err(why) => {
+                            rejected.push(why);
+                            false
+                        }
+                    })
+                    .collect();
+                Self::from_cycles(
+                    kept,
+                    NoLimitCycleReason::NoAdmissibleRoot {
+                        roots_found: n,
+                        detail: rejected.join("; "),
+                    },
+                )
+            }
+            other => other,
         }
     }
 

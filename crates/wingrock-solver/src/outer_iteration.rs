@@ -29,7 +29,7 @@
 
 use crate::error::SolverError;
 use crate::outcome::{LimitCycle, NoLimitCycleReason, Outcome};
-use crate::predict::{AMPLITUDE_MAX, Dof, Method, PredictOptions, predict};
+use crate::predict::{Dof, Method, PredictOptions, predict};
 use serde::{Deserialize, Serialize};
 use wingrock_aero::average_conditions::{
     AverageDerivatives, DEFAULT_LIMIT_STEP, PAPER_START_BETA, Reading, RecipeOptions, SideslipSample,
@@ -324,18 +324,15 @@ pub fn outer_iteration<M: AerodynamicModel + ?Sized>(
         };
         step.amplitude = Some(cycle.amplitude);
         step.omega = Some(cycle.omega);
-        if crate::exceeds(cycle.amplitude, AMPLITUDE_MAX) || cycle.amplitude.is_nan() {
-            // Beyond 90 deg of bank the small-angle models mean nothing, and the next average
-            // sideslip (A/2) G could leave the aerodynamic model's domain.
+        // `predict` already applies the one admissibility rule; kept here so that the next
+        // average sideslip (A/2) G can never leave the aerodynamic model's domain.
+        if let Err(why) = crate::outcome::admissible(&cycle) {
             history.push(step);
             return Ok(OuterIteration {
                 outcome: OuterOutcome::NoLimitCycle {
                     reason: NoLimitCycleReason::NoAdmissibleRoot {
                         roots_found: 1,
-                        detail: format!(
-                            "the iterate's amplitude A = {:.4} rad exceeds the {AMPLITUDE_MAX:.4} rad (90 deg) the small-angle model admits",
-                            cycle.amplitude
-                        ),
+                        detail: format!("the iterate's cycle is inadmissible: {why}"),
                     },
                     iteration: k,
                 },

@@ -71,7 +71,7 @@ pub fn predict(case: &Case, opts: &PredictOptions) -> Result<Prediction, SolverE
     Ok(Prediction {
         dof: opts.dof,
         method: opts.method,
-        outcome,
+        outcome: outcome.admissible_only(),
         onset,
     })
 }
@@ -83,7 +83,24 @@ fn predict_1dof(case: &Case, kinematics: Kinematics) -> Result<(Outcome, Option<
     let phi_guess = -model.l0 / (model.sin_alpha * model.l_beta);
     let onset = linear_stability_roll(&model, phi_guess).ok().map(|(_, s)| s);
     let s = model.sin_alpha;
-    let outcome = if case.derivatives.cl0 == 0.0 && kinematics == Kinematics::Paper {
+    let d = &case.derivatives;
+    let outcome = if d.cl0 == 0.0 && kinematics == Kinematics::Paper && (d.cl_pbeta == 0.0 && d.cl_pp == 0.0) {
+        // Eq. 9 divides by the nonlinear damping; say which derivatives make it vanish rather
+        // than report A = ±inf.
+        Outcome::NoLimitCycle {
+            reason: NoLimitCycleReason::NoAdmissibleRoot {
+                roots_found: 0,
+                detail: "the nonlinear damping vanishes (derivatives.Cl_pbeta = derivatives.Cl_pp = 0): Eq. 9 has no finite amplitude".into(),
+            },
+        }
+    } else if d.cl0 == 0.0 && kinematics == Kinematics::Paper && d.cl_p0 == 0.0 {
+        Outcome::NoLimitCycle {
+            reason: NoLimitCycleReason::NoAdmissibleRoot {
+                roots_found: 0,
+                detail: "the linear damping vanishes (derivatives.Cl_p0 = 0): Eq. 9 gives A = 0, the trim is neutrally stable to first order".into(),
+            },
+        }
+    } else if d.cl0 == 0.0 && kinematics == Kinematics::Paper {
         match closed_form::limit_cycle(&model) {
             Ok(c) => Outcome::LimitCycles(vec![LimitCycle {
                 amplitude: c.amplitude,
@@ -186,7 +203,7 @@ fn predict_3dof(
         }
     }
     let barred = BarredDerivatives::from_case(case);
-    let onset = Some(linear_stability_3dof(&barred));
+    let onset = Some(linear_stability_3dof(&barred)?);
     let paper = paper3dof::cubic_solutions(&barred);
     let outcome = match method {
         Method::Paper => match paper {

@@ -315,7 +315,9 @@ fn an_amplitude_beyond_ninety_degrees_is_no_limit_cycle() {
         } => assert!(detail.contains("exceeds"), "{detail}"),
         other => panic!("{other:?}"),
     }
-    assert!(r.history[0].amplitude.unwrap() > std::f64::consts::FRAC_PI_2);
+    // Issue 13: `predict` applies the one admissibility rule, so the inadmissible amplitude
+    // never reaches the history as a number.
+    assert!(r.history[0].amplitude.is_none(), "{:?}", r.history[0]);
 }
 
 #[test]

@@ -186,7 +186,8 @@ fn point(
                 .ok()
                 .map(|(_, s)| s)
         }
-        Dof::Three => Some(linear_stability_3dof(&BarredDerivatives::from_case(&case))),
+        // An overflowing linearization leaves the trim's stability unknown, as for 1-DOF.
+        Dof::Three => linear_stability_3dof(&BarredDerivatives::from_case(&case)).ok(),
     };
     Ok((iteration, linear, origin))
 }
