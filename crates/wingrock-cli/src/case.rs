@@ -7,13 +7,46 @@
 use serde::Deserialize;
 use std::fmt;
 use std::path::Path;
-use wingrock_dynamics::{Case, Derivatives, FlightCondition, Kinematics, MassProperties, ReferenceGeometry};
+use wingrock_dynamics::{
+    BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, Kinematics, MassProperties,
+    ReferenceGeometry,
+};
 use wingrock_solver::Method;
 
 /// Standard gravity, m/s² (CGPM 1901 conventional value; ISO 80000-3).
 pub(crate) const G_SI: f64 = 9.806_65;
 /// Standard gravity in ft/s² (9.80665 / 0.3048).
 pub(crate) const G_US: f64 = G_SI / 0.3048;
+
+/// Largest case file read, bytes: 1 MiB, 200 times the largest fixture (5 kB) and more than any
+/// hand-written case; a bound on the memory a wrong path (`/dev/urandom`, a binary) can take.
+pub const MAX_CASE_FILE_BYTES: u64 = 1 << 20;
+
+/// Read a case file as UTF-8 text, at most [`MAX_CASE_FILE_BYTES`] (read only that far: a
+/// device that never ends fails at once).
+pub fn read_case_text(path: &Path) -> Result<String, CaseError> {
+    use std::io::Read;
+    let cannot = |e: &dyn fmt::Display| CaseError(format!("cannot read case file {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(|e| cannot(&e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CASE_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| cannot(&e))?;
+    if bytes.len() as u64 > MAX_CASE_FILE_BYTES {
+        return err(format!(
+            "cannot read case file {}: larger than {} MiB: expected a TOML case file",
+            path.display(),
+            MAX_CASE_FILE_BYTES >> 20
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        CaseError(format!(
+            "cannot read case file {}: not UTF-8 text (invalid byte at offset {}): expected a TOML case file",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
 
 /// A case-file problem: one readable line naming the field, the value and what was expected.
 #[derive(Debug, Clone, PartialEq)]
@@ -157,8 +190,7 @@ pub struct CaseFile {
 impl CaseFile {
     /// Read and validate a case file.
     pub fn read(path: &Path) -> Result<Self, CaseError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| CaseError(format!("cannot read case file {}: {e}", path.display())))?;
+        let text = read_case_text(path)?;
         let stem = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -258,7 +290,7 @@ impl CaseFile {
         };
         let derivatives = derivatives(&d, dof)?;
 
-        Ok(Self {
+        let cf = Self {
             name: raw.name.unwrap_or_else(|| default_name.to_string()),
             dof,
             method,
@@ -271,12 +303,24 @@ impl CaseFile {
             mass,
             reference,
             derivatives,
-        })
+        };
+        // Overflow of the derived quantities is a property of the inputs, not of one α: check
+        // it now, at every α, naming the user's keys (issue 13: `speed = 1e160` used to end in
+        // "invalid roll.l0 = NaN").
+        for &a in &cf.alphas_deg {
+            check_derived(&cf.case_at(a)?, dof, a)?;
+        }
+        Ok(cf)
+    }
+
+    /// `derivatives.Cl_0` (which selects the 1-DOF method).
+    pub fn cl0(&self) -> f64 {
+        self.derivatives.cl0
     }
 
     /// The library case at one angle of attack (deg). The pitch attitude defaults to α.
     pub fn case_at(&self, alpha_deg: f64) -> Result<Case, CaseError> {
-        check_alpha("alpha", alpha_deg)?;
+        check_alpha("flight.alpha_deg", alpha_deg)?;
         let alpha = alpha_deg.to_radians();
         Ok(Case {
             flight: FlightCondition {
@@ -290,6 +334,119 @@ impl CaseFile {
             reference: self.reference,
             derivatives: self.derivatives,
         })
+    }
+}
+
+/// Check the derived dimensional quantities of a case for overflow (and the scale factors for
+/// underflow to 0), naming the case keys each comes from.
+pub(crate) fn check_derived(case: &Case, dof: DofChoice, alpha_deg: f64) -> Result<(), CaseError> {
+    let f = &case.flight;
+    let (s, b, v) = (case.reference.area, case.reference.span, f.speed);
+    let q = f.dynamic_pressure();
+    const FLIGHT: &str = "flight.density, flight.speed";
+    const ROLL: &str = "flight.density, flight.speed, reference.area, reference.span, mass.Ixx";
+    const YAW: &str = "flight.density, flight.speed, reference.area, reference.span, mass.Izz";
+    const SIDE: &str = "flight.density, flight.speed, reference.area, mass.mass";
+    let mut scales = vec![
+        ("q-bar = density speed^2 / 2", q, FLIGHT),
+        ("q-bar S b / Ixx", q * s * b / case.mass.ixx, ROLL),
+        ("q-bar S b^2 / (2 Ixx V)", q * s * b * b / (2.0 * case.mass.ixx * v), ROLL),
+        ("q-bar S b^3 / (4 Ixx V^2)", q * s * b * b * b / (4.0 * case.mass.ixx * v * v), ROLL),
+    ];
+    if dof == DofChoice::Three {
+        scales.extend([
+            ("q-bar S b / Izz", q * s * b / case.mass.izz, YAW),
+            ("q-bar S / (m V)", q * s / (case.mass.mass * v), SIDE),
+            ("q-bar S b / (2 m V^2)", q * s * b / (2.0 * case.mass.mass * v * v), SIDE),
+            ("g / V", f.gravity / v, "flight.gravity, flight.speed"),
+        ]);
+    }
+    for (what, x, keys) in scales {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid case: {what} = {x:?} overflows (from {keys}): expected values whose product stays within f64 range"
+            ));
+        }
+        if x == 0.0 && !what.starts_with("g /") {
+            return err(format!(
+                "invalid case: {what} underflows to 0 (from {keys}): expected values whose product is a nonzero f64"
+            ));
+        }
+    }
+    let dim = DimensionalDerivatives::from_case(case);
+    let mut products = vec![
+        ("Cl_0", dim.l.x0),
+        ("Cl_beta", dim.l.beta),
+        ("Cl_p0", dim.l.p0),
+        ("Cl_pbeta", dim.l.pbeta),
+        ("Cl_pp", dim.l.pp),
+    ];
+    if dof == DofChoice::Three {
+        products.extend([
+            ("Cl_r", dim.l.r),
+            ("Cn_0", dim.n.x0),
+            ("Cn_beta", dim.n.beta),
+            ("Cn_p0", dim.n.p0),
+            ("Cn_pbeta", dim.n.pbeta),
+            ("Cn_pp", dim.n.pp),
+            ("Cn_r", dim.n.r),
+            ("CY_0", dim.y0),
+            ("CY_beta", dim.y_beta),
+            ("CY_p", dim.y_p),
+            ("CY_r", dim.y_r),
+        ]);
+    }
+    for (name, x) in products {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid derivatives.{name} = {:?}: its dimensional derivative (times q-bar S b / I, or q-bar S / (m V)) overflows to {x:?}: expected a smaller magnitude",
+                raw_coefficient(&case.derivatives, name)
+            ));
+        }
+    }
+    if dof == DofChoice::Three {
+        let bar = BarredDerivatives::from_dimensional(&dim, case);
+        // The inertia coupling of Eq. 15 mixes the roll and yaw rows; name both.
+        for (name, x) in [
+            ("Cl_beta with Cn_beta (Ixz coupling)", bar.l.beta),
+            ("Cl_p0 with Cn_p0 (Ixz coupling)", bar.l.p0),
+            ("Cl_pbeta with Cn_pbeta (Ixz coupling)", bar.l.pbeta),
+            ("Cl_pp with Cn_pp (Ixz coupling)", bar.l.pp),
+            ("Cl_r with Cn_r (Ixz coupling)", bar.l.r),
+            ("Cn_beta with Cl_beta (Ixz coupling)", bar.n.beta),
+            ("Cn_p0 with Cl_p0 (Ixz coupling)", bar.n.p0),
+            ("Cn_pbeta with Cl_pbeta (Ixz coupling)", bar.n.pbeta),
+            ("Cn_pp with Cl_pp (Ixz coupling)", bar.n.pp),
+            ("Cn_r with Cl_r (Ixz coupling)", bar.n.r),
+        ] {
+            if !x.is_finite() {
+                return err(format!(
+                    "invalid derivatives.{name} at alpha_deg = {alpha_deg:?}: the dimensional derivative is {x:?}: expected a product with q-bar S b / I and 1/(1 - Ixz^2/(Ixx Izz)) within f64 range"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn raw_coefficient(d: &Derivatives, name: &str) -> f64 {
+    match name {
+        "Cl_0" => d.cl0,
+        "Cl_beta" => d.cl_beta,
+        "Cl_p0" => d.cl_p0,
+        "Cl_pbeta" => d.cl_pbeta,
+        "Cl_pp" => d.cl_pp,
+        "Cl_r" => d.cl_r,
+        "Cn_0" => d.cn0,
+        "Cn_beta" => d.cn_beta,
+        "Cn_p0" => d.cn_p0,
+        "Cn_pbeta" => d.cn_pbeta,
+        "Cn_pp" => d.cn_pp,
+        "Cn_r" => d.cn_r,
+        "CY_0" => d.cy0,
+        "CY_beta" => d.cy_beta,
+        "CY_p" => d.cy_p,
+        _ => d.cy_r,
     }
 }
 

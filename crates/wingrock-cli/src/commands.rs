@@ -1,10 +1,12 @@
 //! The subcommands: read a case, call the library crates, format the result.
 
 use crate::case::{CaseFile, DofChoice, check_alpha};
-use crate::output::{CycleRecord, PredictRecord, RatioRecord, SimulateRecord, fmt_opt, table};
+use crate::output::{CycleRecord, PredictRecord, RatioRecord, Report, SimulateRecord, fmt_opt, num, table};
 use std::path::Path;
+use std::time::Duration;
 use wingrock_dynamics::{
-    Eq5Roll, LimitCycleMeasurement, SimOptions, StopReason, ThreeDof, Verdict, simulate_3dof, simulate_roll,
+    Eq5Roll, LimitCycleMeasurement, STIFF_STEPS_MAX, SimOptions, StopReason, ThreeDof, Verdict, simulate_3dof,
+    simulate_roll,
 };
 use wingrock_solver::{Dof, LimitCycle, Method, Outcome, PredictOptions, predict as solve};
 
@@ -81,6 +83,14 @@ impl PredictRecord {
         }
     }
 
+    /// The record of one α that could not be computed (status "error"), with the reason.
+    pub fn failed(alpha_deg: f64, dof: u8, method: String, reason: String) -> Self {
+        PredictRecord {
+            status: "error",
+            ..Self::without_cycle(alpha_deg, dof, method, reason, None)
+        }
+    }
+
     /// The record of one α without a limit cycle, with the reason.
     pub fn without_cycle(alpha_deg: f64, dof: u8, method: String, reason: String, origin_stable: Option<bool>) -> Self {
         PredictRecord {
@@ -102,8 +112,9 @@ impl PredictRecord {
     }
 }
 
-/// `wingrock predict`.
-pub fn predict(path: &Path, json: bool) -> Result<String, String> {
+/// `wingrock predict`. A point that fails is a row with status "error" and its reason; the
+/// other points are computed regardless (issue 13).
+pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
     let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
     let opts = PredictOptions {
         dof: match cf.dof {
@@ -114,11 +125,28 @@ pub fn predict(path: &Path, json: bool) -> Result<String, String> {
         kinematics: cf.kinematics,
     };
     let mut records = Vec::with_capacity(cf.alphas_deg.len());
+    let mut report = Report {
+        points: cf.alphas_deg.len(),
+        ..Report::default()
+    };
     for &alpha_deg in &cf.alphas_deg {
-        let case = cf.case_at(alpha_deg).map_err(|e| e.to_string())?;
-        let p = solve(&case, &opts).map_err(|e| format!("alpha = {alpha_deg} deg: {e}"))?;
+        let method = method_label(&cf, cf.cl0()).to_string();
+        let solved = cf
+            .case_at(alpha_deg)
+            .map_err(|e| e.to_string())
+            .and_then(|case| solve(&case, &opts).map_err(|e| e.to_string()));
+        let p = match solved {
+            Ok(p) => p,
+            Err(e) => {
+                report.failed += 1;
+                report
+                    .first_error
+                    .get_or_insert_with(|| format!("alpha = {alpha_deg} deg: {e}"));
+                records.push(PredictRecord::failed(alpha_deg, cf.dof.number(), method, e));
+                continue;
+            }
+        };
         let origin_stable = p.onset.as_ref().map(|o| o.origin_stable);
-        let method = method_label(&cf, case.derivatives.cl0).to_string();
         let rec = match &p.outcome {
             Outcome::LimitCycles(cycles) => {
                 PredictRecord::with_cycles(alpha_deg, cf.dof.number(), method, cycles, origin_stable)
@@ -130,9 +158,10 @@ pub fn predict(path: &Path, json: bool) -> Result<String, String> {
         records.push(rec);
     }
     if json {
-        return serde_json::to_string_pretty(&records)
+        report.text = serde_json::to_string_pretty(&records)
             .map(|s| s + "\n")
-            .map_err(|e| e.to_string());
+            .map_err(|e| e.to_string())?;
+        return Ok(report);
     }
     let mut rows = Vec::new();
     for r in &records {
@@ -143,7 +172,11 @@ pub fn predict(path: &Path, json: bool) -> Result<String, String> {
                 "-".into(),
                 "-".into(),
                 "-".into(),
-                "no limit cycle (reason below)".into(),
+                if r.status == "error" {
+                    "error (reason below)".into()
+                } else {
+                    "no limit cycle (reason below)".into()
+                },
             ]);
         }
         for c in &r.roots {
@@ -168,7 +201,9 @@ pub fn predict(path: &Path, json: bool) -> Result<String, String> {
         &rows,
     ));
     for r in &records {
-        if let Some(reason) = &r.reason {
+        if let (Some(reason), "error") = (&r.reason, r.status) {
+            out.push_str(&format!("alpha = {} deg, error: {reason}\n", r.alpha_deg));
+        } else if let Some(reason) = &r.reason {
             out.push_str(&format!("alpha = {} deg, no limit cycle: {reason}\n", r.alpha_deg));
         } else if r.origin_stable == Some(false) && r.roots.iter().all(|c| !c.stable) {
             out.push_str(&format!(
@@ -177,7 +212,8 @@ pub fn predict(path: &Path, json: bool) -> Result<String, String> {
             ));
         }
     }
-    Ok(out)
+    report.text = out;
+    Ok(report)
 }
 
 fn ratio(r: Option<wingrock_dynamics::ModeRatio>) -> Option<RatioRecord> {
@@ -192,29 +228,90 @@ fn verdict_label(v: Verdict) -> &'static str {
         Verdict::LimitCycle => "limit_cycle",
         Verdict::Decays => "decays",
         Verdict::Diverges => "diverges",
+        Verdict::Unresolved => "unresolved",
     }
 }
 
-/// `wingrock simulate`.
+/// Why a run has no settled verdict, in words; `None` when it settled with evidence.
+fn simulate_note(m: &LimitCycleMeasurement) -> Option<String> {
+    let at = format!("{} cycles, {:.1} s, {} steps", m.cycles, m.time, m.steps);
+    Some(match m.stop {
+        StopReason::MaxTime => {
+            format!("run reached its time limit ({at}) before amplitude and period settled")
+        }
+        StopReason::MaxCycles => {
+            format!("run ended after {at} before amplitude and period settled; raise --cycles")
+        }
+        StopReason::StepBudget => format!(
+            "run used its work budget of integrator steps ({at}) before amplitude and period settled; raise --max-steps"
+        ),
+        StopReason::WallBudget => format!(
+            "run used its wall-clock budget ({at}) before amplitude and period settled; raise --max-seconds"
+        ),
+        StopReason::Stiff => format!(
+            "stiff case: {STIFF_STEPS_MAX} consecutive integrator steps were limited by stability (h |lambda| > 3.25), not accuracy ({at}): a fast decaying mode is orders of magnitude faster than the motion, and the explicit integrator cannot resolve the motion in bounded work"
+        ),
+        _ if m.verdict == Verdict::Unresolved => {
+            if m.period.is_some_and(|p| !(p.is_finite() && p > 0.0)) || m.period.is_none() {
+                format!("no resolved period ({at})")
+            } else {
+                format!(
+                    "the settled half-range amplitude is below the floor of {} rad (100 atol / settle_tol), where settling is no evidence of a cycle ({at})",
+                    num(m.amplitude_floor)
+                )
+            }
+        }
+        _ => return None,
+    })
+}
+
+/// Work limits of one `simulate` point, from the command line.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SimulateLimits {
+    /// `--cycles`.
+    pub cycles: Option<usize>,
+    /// `--max-steps`.
+    pub max_steps: Option<usize>,
+    /// `--max-seconds`.
+    pub max_seconds: Option<f64>,
+}
+
+/// `wingrock simulate`. A point that fails is a row with status "error" and its reason.
 pub fn simulate(
     path: &Path,
     alpha_deg: Option<f64>,
     phi0_deg: f64,
-    cycles: Option<usize>,
+    limits: SimulateLimits,
     json: bool,
-) -> Result<String, String> {
+) -> Result<Report, String> {
     let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
     if !(phi0_deg.is_finite() && phi0_deg.abs() < 90.0 && phi0_deg != 0.0) {
         return Err(format!(
-            "invalid --phi0-deg = {phi0_deg}: expected a nonzero bank angle in (-90, 90) deg"
+            "invalid --phi0-deg = {}: expected a nonzero bank angle in (-90, 90) deg",
+            num(phi0_deg)
         ));
     }
     let mut opts = SimOptions::default();
-    if let Some(n) = cycles {
+    if let Some(n) = limits.cycles {
         if n == 0 {
             return Err("invalid --cycles = 0: expected a positive number of cycles".into());
         }
         opts.max_cycles = n;
+    }
+    if let Some(n) = limits.max_steps {
+        if n == 0 {
+            return Err("invalid --max-steps = 0: expected a positive number of integrator steps".into());
+        }
+        opts.max_steps = n;
+    }
+    if let Some(s) = limits.max_seconds {
+        if !(s.is_finite() && s > 0.0 && s <= 1e9) {
+            return Err(format!(
+                "invalid --max-seconds = {}: expected a wall-clock budget in (0, 1e9] s",
+                num(s)
+            ));
+        }
+        opts.max_wall = Some(Duration::from_secs_f64(s));
     }
     let alphas = match alpha_deg {
         Some(a) => vec![check_alpha("--alpha-deg", a).map_err(|e| e.to_string())?],
@@ -222,54 +319,78 @@ pub fn simulate(
     };
     let phi0 = phi0_deg.to_radians();
     let mut records = Vec::new();
+    let mut report = Report {
+        points: alphas.len(),
+        ..Report::default()
+    };
     for alpha_deg in alphas {
-        let case = cf.case_at(alpha_deg).map_err(|e| e.to_string())?;
-        let m: LimitCycleMeasurement = match cf.dof {
-            DofChoice::One => {
-                case.validate_1dof().map_err(|e| e.to_string())?;
-                simulate_roll(&Eq5Roll::from_case(&case, cf.kinematics), phi0, 0.0, &opts)
+        let simulated = cf.case_at(alpha_deg).map_err(|e| e.to_string()).and_then(|case| {
+            match cf.dof {
+                DofChoice::One => case.validate_1dof().and_then(|()| {
+                    simulate_roll(&Eq5Roll::from_case(&case, cf.kinematics), phi0, 0.0, &opts)
+                }),
+                DofChoice::Three => case.validate_3dof().and_then(|()| {
+                    simulate_3dof(
+                        &ThreeDof::from_case(&case, cf.kinematics),
+                        [0.0, phi0, 0.0, 0.0, 0.0],
+                        &opts,
+                    )
+                }),
             }
-            DofChoice::Three => {
-                case.validate_3dof().map_err(|e| e.to_string())?;
-                simulate_3dof(
-                    &ThreeDof::from_case(&case, cf.kinematics),
-                    [0.0, phi0, 0.0, 0.0, 0.0],
-                    &opts,
-                )
-            }
-        }
-        .map_err(|e| format!("alpha = {alpha_deg} deg: {e}"))?;
-        let note = (!m.settled).then(|| match m.stop {
-            StopReason::MaxTime => format!(
-                "run reached its time limit ({:.1} s, {} cycles) before amplitude and period settled",
-                m.time, m.cycles
-            ),
-            _ => format!(
-                "run ended after {} cycles ({:.1} s) before amplitude and period settled; raise --cycles",
-                m.cycles, m.time
-            ),
+            .map_err(|e| e.to_string())
         });
+        let m: LimitCycleMeasurement = match simulated {
+            Ok(m) => m,
+            Err(e) => {
+                report.failed += 1;
+                report
+                    .first_error
+                    .get_or_insert_with(|| format!("alpha = {alpha_deg} deg: {e}"));
+                records.push(SimulateRecord {
+                    alpha_deg,
+                    dof: cf.dof.number(),
+                    status: "error",
+                    settled: false,
+                    stop: None,
+                    amplitude_deg: None,
+                    amplitude1_deg: None,
+                    period_s: None,
+                    phi_mean_deg: None,
+                    cycles: None,
+                    time_s: None,
+                    steps: None,
+                    reason: Some(e),
+                    beta_over_phi: None,
+                    psi_over_phi: None,
+                    note: None,
+                });
+                continue;
+            }
+        };
         records.push(SimulateRecord {
             alpha_deg,
             dof: cf.dof.number(),
             status: verdict_label(m.verdict),
             settled: m.settled,
-            stop: m.stop,
-            amplitude_deg: m.amplitude_peak.to_degrees(),
-            amplitude1_deg: m.amplitude_first_harmonic.to_degrees(),
+            stop: Some(m.stop),
+            amplitude_deg: Some(m.amplitude_peak.to_degrees()),
+            amplitude1_deg: Some(m.amplitude_first_harmonic.to_degrees()),
             period_s: m.period,
-            phi_mean_deg: m.phi_mean.to_degrees(),
-            cycles: m.cycles,
-            time_s: m.time,
+            phi_mean_deg: Some(m.phi_mean.to_degrees()),
+            cycles: Some(m.cycles),
+            time_s: Some(m.time),
+            steps: Some(m.steps),
+            reason: None,
             beta_over_phi: ratio(m.beta_over_phi),
             psi_over_phi: ratio(m.psi_over_phi),
-            note,
+            note: simulate_note(&m),
         });
     }
     if json {
-        return serde_json::to_string_pretty(&records)
+        report.text = serde_json::to_string_pretty(&records)
             .map(|s| s + "\n")
-            .map_err(|e| e.to_string());
+            .map_err(|e| e.to_string())?;
+        return Ok(report);
     }
     let rows: Vec<Vec<String>> = records
         .iter()
@@ -277,10 +398,10 @@ pub fn simulate(
             vec![
                 format!("{:.2}", r.alpha_deg),
                 r.status.to_string(),
-                format!("{:.3}", r.amplitude_deg),
-                format!("{:.3}", r.amplitude1_deg),
+                fmt_opt(r.amplitude_deg, 3),
+                fmt_opt(r.amplitude1_deg, 3),
                 fmt_opt(r.period_s, 4),
-                r.cycles.to_string(),
+                r.cycles.map_or("-".into(), |c| c.to_string()),
                 match (&r.beta_over_phi, &r.psi_over_phi) {
                     (Some(b), Some(p)) => format!(
                         "beta/phi = {:.3} at {:.1} deg, psi/phi = {:.3} at {:.1} deg",
@@ -292,9 +413,10 @@ pub fn simulate(
         })
         .collect();
     let mut out = format!(
-        "{}  ({}-DOF simulation, phi0 = {phi0_deg} deg)\n",
+        "{}  ({}-DOF simulation, phi0 = {} deg)\n",
         cf.name,
-        cf.dof.number()
+        cf.dof.number(),
+        num(phi0_deg)
     );
     out.push_str(&table(
         &["alpha deg", "status", "A_peak deg", "A1 deg", "P s", "cycles", "modes"],
@@ -304,6 +426,10 @@ pub fn simulate(
         if let Some(n) = &r.note {
             out.push_str(&format!("note (alpha = {} deg): {n}\n", r.alpha_deg));
         }
+        if let Some(e) = &r.reason {
+            out.push_str(&format!("alpha = {} deg, error: {e}\n", r.alpha_deg));
+        }
     }
-    Ok(out)
+    report.text = out;
+    Ok(report)
 }

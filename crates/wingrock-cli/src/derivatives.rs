@@ -264,7 +264,7 @@ fn parse(text: &str, default_name: &str, cli_alphas: &[f64]) -> Result<AeroCase,
 
 /// Read and parse a case file; `cli_alphas` (deg) replace the file's `flight.alpha_deg`.
 pub(crate) fn load_case(path: &Path, cli_alphas: &[f64]) -> Result<AeroCase, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read case file {}: {e}", path.display()))?;
+    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
     let stem = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())

@@ -15,8 +15,15 @@ mod sweep_cmd;
 mod validate;
 
 use clap::{Parser, Subcommand};
+use output::Report;
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+
+/// Largest worker count accepted from `RAYON_NUM_THREADS`, as a multiple of the machine's
+/// available parallelism: beyond a few threads per core a CPU-bound sweep only gets slower,
+/// and 10⁵ threads take minutes to spawn (issue 13).
+const MAX_THREADS_PER_CORE: usize = 4;
 
 /// Wing rock (roll limit cycles of slender wings) by the method of Hsu & Lan (1985).
 #[derive(Debug, Parser)]
@@ -36,6 +43,10 @@ enum Command {
         /// Print a JSON array (one object per angle of attack) instead of a table.
         #[arg(long)]
         json: bool,
+        /// Exit non-zero if any angle of attack ended in an error (default: exit 0 when at
+        /// least one was computed; failed points are rows with their reason).
+        #[arg(long)]
+        strict: bool,
     },
     /// Integrate the case's equations of motion to a steady state and measure the motion.
     Simulate {
@@ -50,9 +61,18 @@ enum Command {
         /// Cap on the number of roll cycles (default: run until amplitude and period settle).
         #[arg(long)]
         cycles: Option<usize>,
+        /// Work budget per angle of attack: integrator steps (default 10000000, docs/budgets.md).
+        #[arg(long = "max-steps")]
+        max_steps: Option<usize>,
+        /// Wall-clock budget per angle of attack, s (default: none; the step budget bounds work).
+        #[arg(long = "max-seconds", allow_hyphen_values = true)]
+        max_seconds: Option<f64>,
         /// Print a JSON array (one object per angle of attack) instead of a table.
         #[arg(long)]
         json: bool,
+        /// Exit non-zero if any angle of attack ended in an error.
+        #[arg(long)]
+        strict: bool,
     },
     /// Stability derivatives of a planform from the vortex-lattice model, body and stability axes.
     Derivatives {
@@ -86,6 +106,9 @@ enum Command {
         /// Print the per-alpha results as CSV instead of tables.
         #[arg(long)]
         csv: bool,
+        /// Exit non-zero if any point ended in an error.
+        #[arg(long)]
+        strict: bool,
     },
     /// Run every fixture comparison and print the table of docs/validation.md.
     /// Body-axis coefficients at one state (alpha, beta, pbar, rbar) from the vortex-lattice model.
@@ -121,7 +144,48 @@ enum Command {
     },
 }
 
+/// Print one line on stderr; a closed stderr is not worth a panic.
+fn error_line(msg: &str) {
+    let _ = writeln!(std::io::stderr(), "error: {}", msg.replace('\n', " "));
+}
+
+/// Clamp `RAYON_NUM_THREADS` to [`MAX_THREADS_PER_CORE`] × the available parallelism, with a
+/// one-line warning; other values are left to rayon.
+fn clamp_rayon_threads() {
+    let Some(n) = std::env::var("RAYON_NUM_THREADS")
+        .ok()
+        .and_then(|v| v.trim().parse::<usize>().ok())
+    else {
+        return;
+    };
+    let cores = std::thread::available_parallelism().map_or(1, usize::from);
+    let max = MAX_THREADS_PER_CORE * cores;
+    if n > max {
+        let _ = writeln!(
+            std::io::stderr(),
+            "warning: RAYON_NUM_THREADS = {n} exceeds {MAX_THREADS_PER_CORE} x {cores} available cores; using {max} threads"
+        );
+        // An explicit count takes precedence over the environment variable.
+        let _ = rayon::ThreadPoolBuilder::new().num_threads(max).build_global();
+    }
+}
+
+/// Write the whole stdout. A closed pipe (`| head`) ends quietly with success, as other Unix
+/// tools do; any other failure (`> /dev/full`) is one line on stderr and a failure exit.
+fn write_stdout(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            error_line(&format!("cannot write to stdout: {e}"));
+            ExitCode::FAILURE
+        }
+    }
+}
+
 fn main() -> ExitCode {
+    clamp_rayon_threads();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
@@ -132,7 +196,8 @@ fn main() -> ExitCode {
                     | ErrorKind::DisplayVersion
                     | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
             ) {
-                let _ = e.print();
+                // Help on a closed or full stdout: nothing useful is left to say.
+                let _ = write_stdout(&e.render().to_string());
                 return if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
                     ExitCode::from(2)
                 } else {
@@ -145,27 +210,55 @@ fn main() -> ExitCode {
                 .lines()
                 .find(|l| !l.trim().is_empty())
                 .unwrap_or("invalid arguments");
-            eprintln!("{}", first.trim());
+            let _ = writeln!(std::io::stderr(), "{}", first.trim());
             return ExitCode::from(2);
         }
     };
-    let result = match cli.command {
-        Command::Predict { case, json } => commands::predict(&case, json),
+    let mut strict = false;
+    let result: Result<Report, String> = match cli.command {
+        Command::Predict {
+            case,
+            json,
+            strict: s,
+        } => {
+            strict = s;
+            commands::predict(&case, json)
+        }
         Command::Simulate {
             case,
             alpha_deg,
             phi0_deg,
             cycles,
+            max_steps,
+            max_seconds,
             json,
-        } => commands::simulate(&case, alpha_deg, phi0_deg, cycles, json),
+            strict: s,
+        } => {
+            strict = s;
+            let limits = commands::SimulateLimits {
+                cycles,
+                max_steps,
+                max_seconds,
+            };
+            commands::simulate(&case, alpha_deg, phi0_deg, limits, json)
+        }
         Command::Derivatives {
             case,
             alpha_deg,
             beta_deg,
             potential,
             json,
-        } => derivatives::derivatives(&case, &alpha_deg, beta_deg, potential, json),
-        Command::Sweep { case, out, json, csv } => sweep_cmd::sweep(&case, out.as_deref(), json, csv),
+        } => derivatives::derivatives(&case, &alpha_deg, beta_deg, potential, json).map(Report::text),
+        Command::Sweep {
+            case,
+            out,
+            json,
+            csv,
+            strict: s,
+        } => {
+            strict = s;
+            sweep_cmd::sweep(&case, out.as_deref(), json, csv)
+        }
         Command::Aero {
             case,
             alpha_deg,
@@ -174,16 +267,33 @@ fn main() -> ExitCode {
             rbar,
             potential,
             json,
-        } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json),
-        Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()),
+        } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json).map(Report::text),
+        Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()).map(Report::text),
     };
     match result {
-        Ok(text) => {
-            print!("{text}");
+        // Not one point computed: the run has no result, only its first error.
+        Ok(r) if r.points > 0 && r.failed == r.points => {
+            error_line(r.first_error.as_deref().unwrap_or("no point could be computed"));
+            ExitCode::FAILURE
+        }
+        Ok(r) => {
+            let code = write_stdout(&r.text);
+            if code != ExitCode::SUCCESS {
+                return code;
+            }
+            if strict && r.failed > 0 {
+                error_line(&format!(
+                    "{} of {} points ended in an error (--strict): first {}",
+                    r.failed,
+                    r.points,
+                    r.first_error.as_deref().unwrap_or("")
+                ));
+                return ExitCode::FAILURE;
+            }
             ExitCode::SUCCESS
         }
         Err(e) => {
-            eprintln!("error: {}", e.replace('\n', " "));
+            error_line(&e);
             ExitCode::FAILURE
         }
     }

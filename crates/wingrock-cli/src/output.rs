@@ -5,6 +5,40 @@
 
 use serde::Serialize;
 
+/// What a per-point command (`predict`, `simulate`, `sweep`) produced: the text to print and
+/// how many of its points could not be computed. Other commands have no points.
+#[derive(Debug, Clone, Default)]
+pub struct Report {
+    /// The whole stdout.
+    pub text: String,
+    /// Points (angles of attack, or sweep points) attempted.
+    pub points: usize,
+    /// Points that ended in an error (a result row with its reason).
+    pub failed: usize,
+    /// The first failed point's message, for the one-line error when none was computed.
+    pub first_error: Option<String>,
+}
+
+impl Report {
+    /// A report without points.
+    pub fn text(text: String) -> Self {
+        Self {
+            text,
+            ..Default::default()
+        }
+    }
+}
+
+/// A number for a message: plain for ordinary magnitudes, in exponent form outside
+/// [1e-4, 1e9) so that `1e-300` is not printed with 300 digits.
+pub fn num(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// One limit cycle as printed.
 #[derive(Debug, Clone, Serialize)]
 #[allow(non_snake_case)]
@@ -53,7 +87,8 @@ pub struct PredictRecord {
     pub dof: u8,
     /// Solution method.
     pub method: String,
-    /// "limit_cycle" or "no_limit_cycle".
+    /// "limit_cycle", "no_limit_cycle" or "error" (the point could not be computed; `reason`
+    /// says why).
     pub status: &'static str,
     /// The principal cycle's amplitude, deg (the smallest stable cycle, else the smallest).
     pub amplitude_deg: Option<f64>,
@@ -97,31 +132,39 @@ pub struct SimulateRecord {
     pub alpha_deg: f64,
     /// 1 or 3.
     pub dof: u8,
-    /// "limit_cycle", "decays" or "diverges".
+    /// "limit_cycle", "decays", "diverges", "unresolved" (no verdict has evidence: `note`
+    /// says why) or "error" (the point could not be simulated: `reason` says why).
     pub status: &'static str,
     /// Whether amplitude and period settled before the run ended.
     pub settled: bool,
-    /// Why the run ended (settled, amplitude_decayed, at_rest, divergence_bound, max_cycles, max_time).
-    pub stop: wingrock_dynamics::StopReason,
-    /// Peak roll amplitude over the last cycle, deg.
-    pub amplitude_deg: f64,
-    /// First-harmonic roll amplitude over the last cycle, deg.
-    pub amplitude1_deg: f64,
-    /// Period from zero crossings, s (null if no complete cycle).
+    /// Why the run ended (settled, amplitude_decayed, at_rest, divergence_bound, max_cycles,
+    /// max_time, step_budget, wall_budget, stiff); null for an error.
+    pub stop: Option<wingrock_dynamics::StopReason>,
+    /// Peak roll amplitude over the last cycle, deg (null for an error).
+    pub amplitude_deg: Option<f64>,
+    /// First-harmonic roll amplitude over the last cycle, deg (null for an error).
+    pub amplitude1_deg: Option<f64>,
+    /// Period from successive maxima, s (null if no complete cycle).
     pub period_s: Option<f64>,
-    /// Mean bank angle, deg.
-    pub phi_mean_deg: f64,
-    /// Complete cycles simulated.
-    pub cycles: usize,
-    /// Simulated time, s.
-    pub time_s: f64,
+    /// Mean bank angle, deg (null for an error).
+    pub phi_mean_deg: Option<f64>,
+    /// Complete cycles simulated (null for an error).
+    pub cycles: Option<usize>,
+    /// Simulated time, s (null for an error).
+    pub time_s: Option<f64>,
+    /// Integrator steps taken (null for an error).
+    pub steps: Option<usize>,
+    /// Why the point could not be simulated.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<String>,
     /// β/φ (3-DOF).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub beta_over_phi: Option<RatioRecord>,
     /// ψ/φ (3-DOF).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub psi_over_phi: Option<RatioRecord>,
-    /// Present when the run ended before amplitude and period settled.
+    /// Present when the run ended before amplitude and period settled, or the verdict is
+    /// unresolved: the reason in words.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub note: Option<String>,
 }

@@ -7,7 +7,7 @@
 //! `results.json` and the SVG plots are written into DIR. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
-use crate::output::{PredictRecord, fmt_opt, table};
+use crate::output::{PredictRecord, Report, fmt_opt, table};
 use crate::plots::{Chart, Curve, Stroke, chart};
 use crate::sweep_case::{AeroKind, Experiment, SweepCase, parse};
 use serde::Serialize;
@@ -36,14 +36,14 @@ pub struct DerivativeRecord {
     pub Cl_pp: f64,
 }
 
-/// The zero-amplitude derivatives of one point.
+/// The zero-amplitude derivatives of one point (null where the point failed).
 #[derive(Debug, Clone, Serialize)]
 #[allow(non_snake_case)]
 pub struct LinearRecord {
     /// C_lβ at β = 0.
-    pub Cl_beta: f64,
+    pub Cl_beta: Option<f64>,
     /// C_lp at p̄ = 0 (R3's C_lp0: its sign change is the 1-DOF onset).
-    pub Cl_p: f64,
+    pub Cl_p: Option<f64>,
 }
 
 /// One sweep point as printed: the `predict` record plus the sweep's own fields.
@@ -82,10 +82,26 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> 
     let dof = if three { 3 } else { 1 };
     let origin_stable = p.origin.as_ref().map(|s| s.origin_stable);
     let linear = LinearRecord {
-        Cl_beta: p.linear.cl_beta + 0.0,
-        Cl_p: p.linear.cl_p + 0.0,
+        Cl_beta: p.linear.as_ref().map(|l| l.cl_beta + 0.0),
+        Cl_p: p.linear.as_ref().map(|l| l.cl_p + 0.0),
     };
-    let (predict, derivatives) = match &p.iteration.outcome {
+    let Some(iteration) = &p.iteration else {
+        return SweepRecord {
+            predict: PredictRecord::failed(
+                alpha_deg,
+                dof,
+                method_label(o.dof, o.method, o.kinematics, 0.0).to_string(),
+                p.error.clone().unwrap_or_default(),
+            ),
+            iterations: 0,
+            configuration: r.configurations[p.configuration].name.clone(),
+            flight: r.flights[p.flight].name.clone(),
+            speed: r.flights[p.flight].speed,
+            derivatives: None,
+            linear,
+        };
+    };
+    let (predict, derivatives) = match &iteration.outcome {
         OuterOutcome::Converged {
             cycle,
             case: c,
@@ -135,7 +151,7 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> 
     };
     SweepRecord {
         predict,
-        iterations: p.iteration.iterations(),
+        iterations: iteration.iterations(),
         configuration: r.configurations[p.configuration].name.clone(),
         flight: r.flights[p.flight].name.clone(),
         speed: r.flights[p.flight].speed,
@@ -282,8 +298,8 @@ fn csv_text(records: &[SweepRecord]) -> Result<String, String> {
             num(d.map(|d| d.Cl_p0)),
             num(d.map(|d| d.Cl_pbeta)),
             num(d.map(|d| d.Cl_pp)),
-            num(Some(r.linear.Cl_beta)),
-            num(Some(r.linear.Cl_p)),
+            num(r.linear.Cl_beta),
+            num(r.linear.Cl_p),
             p.reason.clone().unwrap_or_default(),
         ])
         .map_err(|e| e.to_string())?;
@@ -405,8 +421,8 @@ fn reading_name(r: Reading) -> &'static str {
 }
 
 /// `wingrock sweep`.
-pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<String, String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("cannot read case file {}: {e}", path.display()))?;
+pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
+    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
     let stem = path
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
@@ -438,17 +454,37 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         .enumerate()
         .map(|(k, p)| record(&case, &result, p, case.alphas_deg[k % na]))
         .collect();
+    let mut report = Report {
+        points: records.len(),
+        failed: records.iter().filter(|r| r.predict.status == "error").count(),
+        first_error: records.iter().find(|r| r.predict.status == "error").map(|r| {
+            format!(
+                "configuration \"{}\", flight \"{}\", alpha = {} deg: {}",
+                r.configuration,
+                r.flight,
+                r.predict.alpha_deg,
+                r.predict.reason.as_deref().unwrap_or("")
+            )
+        }),
+        text: String::new(),
+    };
+    if report.failed == report.points {
+        // Nothing computed: no outputs, only the first error.
+        return Ok(report);
+    }
 
     if let Some(dir) = out {
         write_outputs(dir, &case, &result, &records)?;
     }
     if json {
-        return serde_json::to_string_pretty(&records)
+        report.text = serde_json::to_string_pretty(&records)
             .map(|s| s + "\n")
-            .map_err(|e| e.to_string());
+            .map_err(|e| e.to_string())?;
+        return Ok(report);
     }
     if csv_out {
-        return csv_text(&records);
+        report.text = csv_text(&records)?;
+        return Ok(report);
     }
     let mut text = summary(&case, &result, &records);
     if let Some(dir) = out {
@@ -457,7 +493,8 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
             dir.display()
         ));
     }
-    Ok(text)
+    report.text = text;
+    Ok(report)
 }
 
 fn write(dir: &Path, name: &str, text: &str) -> Result<(), String> {
@@ -632,10 +669,10 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                 2,
             ),
             curve("Cl_pp", &|r| r.derivatives.as_ref().map(|d| d.Cl_pp), Stroke::Solid, 3),
-            curve("Cl_beta at beta = 0", &|r| Some(r.linear.Cl_beta), Stroke::Dashed, 0),
+            curve("Cl_beta at beta = 0", &|r| r.linear.Cl_beta, Stroke::Dashed, 0),
             curve(
                 "Cl_p at zero rate (onset indicator)",
-                &|r| Some(r.linear.Cl_p),
+                &|r| r.linear.Cl_p,
                 Stroke::Dashed,
                 1,
             ),

@@ -270,7 +270,10 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
             &format!("outer iteration, {label}"),
             "delta80_derivatives.toml",
             format!("{reference} (spec §3)"),
-            format!("{a:.6} in {} iterations", r.points[0].iteration.iterations()),
+            format!(
+                "{a:.6} in {} iterations",
+                r.points[0].iteration.as_ref().map_or(0, |i| i.iterations())
+            ),
             (a - reference).abs(),
             2e-5,
             " rad",

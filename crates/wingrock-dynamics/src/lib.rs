@@ -68,7 +68,8 @@ pub use integrate::{
 };
 pub use shooting::{PeriodicOrbit, periodic_orbit_3dof, periodic_orbit_roll};
 pub use simulate::{
-    DECAY_FRACTION, DIVERGENCE_ROLL, DIVERGENCE_SIDESLIP, LimitCycleMeasurement, ModeRatio, REST_FRACTION,
-    RIPPLE_FRACTION, SimOptions, StopReason, Verdict, simulate_3dof, simulate_roll,
+    DECAY_FRACTION, DEFAULT_MAX_STEPS, DIVERGENCE_ROLL, DIVERGENCE_SIDESLIP, LimitCycleMeasurement, ModeRatio,
+    REST_FRACTION, RIPPLE_FRACTION, STIFF_STEPS_MAX, SimOptions, StopReason, Verdict, WALL_CHECK_STEPS,
+    amplitude_floor, simulate_3dof, simulate_roll,
 };
 pub use types::{Case, Derivatives, FlightCondition, MassProperties, ReferenceGeometry};

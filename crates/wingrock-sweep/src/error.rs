@@ -54,6 +54,18 @@ pub enum SweepError {
         /// The underlying error, as text (dynamics or asymptotic).
         message: String,
     },
+    /// The configurations' models would need more memory than the budget allows.
+    #[error(
+        "the {configurations} configuration(s) need about {estimate_mib} MiB for their influence matrices, above the budget of {budget_mib} MiB: expected fewer configurations or vortices, or a larger sweep.max_memory_mib"
+    )]
+    MemoryBudget {
+        /// Number of configurations.
+        configurations: usize,
+        /// The estimate, MiB.
+        estimate_mib: u64,
+        /// The budget, MiB.
+        budget_mib: u64,
+    },
     /// A simulation of a cycle detail failed.
     #[error("dynamics: {0}")]
     Dynamics(#[from] DynamicsError),

@@ -8,7 +8,7 @@ use crate::error::SweepError;
 use std::sync::Arc;
 use wingrock_aero::{
     AeroError, AeroModel, AeroState, AerodynamicModel, Coefficients, DerivativeTable, FlightState, Geometry,
-    LatticeSpec, NonlinearOptions, PolynomialAero, SolverOptions, VortexLatticeOracle,
+    Lattice, LatticeSpec, NonlinearOptions, PolynomialAero, SolverOptions, VortexLatticeOracle,
 };
 
 /// An aerodynamic model shared between the rayon workers of a sweep.
@@ -103,6 +103,22 @@ impl AeroSource {
             Self::Polynomial { table, span, area } => Arc::new(PolynomialAero::new(table, *span, *area)?),
             Self::Model(m) => Arc::clone(m),
         })
+    }
+
+    /// Bytes of the influence matrices a build will hold: 4n² for a symmetric lattice of n
+    /// vortices (two (n/2)² halves), 8n² otherwise; 0 without a lattice. Builds only the
+    /// lattice geometry (cheap: n ≤ `wingrock_aero::lattice::MAX_VORTICES`), so a bad lattice is the
+    /// same error the build would give.
+    pub fn memory_estimate(&self) -> Result<u64, AeroError> {
+        let (geometry, spec) = match self {
+            Self::VortexLattice { geometry, lattice, .. } | Self::PotentialLattice { geometry, lattice, .. } => {
+                (geometry, lattice)
+            }
+            Self::Polynomial { .. } | Self::Model(_) => return Ok(0),
+        };
+        let lattice = Lattice::new(geometry, spec)?;
+        let n = lattice.len() as u64;
+        Ok(if lattice.is_symmetric() { 4 * n * n } else { 8 * n * n })
     }
 
     /// A short label for output.

@@ -28,18 +28,23 @@ pub struct AlphaPoint {
     pub flight: usize,
     /// Angle of attack, rad.
     pub alpha: f64,
-    /// The outer iteration (spec §3): outcome and history.
-    pub iteration: OuterIteration,
-    /// The zero-amplitude derivatives at α (the onset indicator's).
-    pub linear: LinearDerivatives,
+    /// The outer iteration (spec §3): outcome and history; `None` when the point failed
+    /// ([`Self::error`]).
+    pub iteration: Option<OuterIteration>,
+    /// The zero-amplitude derivatives at α (the onset indicator's); `None` when the point
+    /// failed.
+    pub linear: Option<LinearDerivatives>,
     /// Linear stability of the trim from [`Self::linear`]; `None` if no trim was found.
     pub origin: Option<LinearStability>,
+    /// Why the point could not be computed (an aerodynamic model asked outside its tables, an
+    /// overflowing linearization, no trim): the other points are computed regardless.
+    pub error: Option<String>,
 }
 
 impl AlphaPoint {
     /// The self-consistent limit cycle, if the outer iteration converged.
     pub fn cycle(&self) -> Option<&LimitCycle> {
-        self.iteration.cycle()
+        self.iteration.as_ref()?.cycle()
     }
 
     /// The converged cycle if it is stable (wing rock).
@@ -47,12 +52,13 @@ impl AlphaPoint {
         self.cycle().filter(|c| c.stable)
     }
 
-    /// "limit_cycle", "no_limit_cycle" or "not_converged".
+    /// "limit_cycle", "no_limit_cycle", "not_converged" or "error".
     pub fn status(&self) -> &'static str {
-        match self.iteration.outcome {
-            OuterOutcome::Converged { .. } => "limit_cycle",
-            OuterOutcome::NoLimitCycle { .. } => "no_limit_cycle",
-            OuterOutcome::NotConverged { .. } => "not_converged",
+        match self.iteration.as_ref().map(|i| &i.outcome) {
+            Some(OuterOutcome::Converged { .. }) => "limit_cycle",
+            Some(OuterOutcome::NoLimitCycle { .. }) => "no_limit_cycle",
+            Some(OuterOutcome::NotConverged { .. }) => "not_converged",
+            None => "error",
         }
     }
 }
@@ -105,6 +111,8 @@ pub struct Counts {
     pub no_limit_cycle: usize,
     /// Outer iteration not converged.
     pub not_converged: usize,
+    /// Points that failed with an error ([`AlphaPoint::error`]).
+    pub failed: usize,
 }
 
 /// Wall-clock time of the phases, s (not serialized: results must not depend on the machine).

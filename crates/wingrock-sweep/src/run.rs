@@ -8,8 +8,10 @@
 //! * Every point (configuration, flight, α) is an independent outer iteration on the shared,
 //!   read-only model; rayon's indexed `collect` keeps the input order, and each point's
 //!   arithmetic is sequential, so the result is identical whatever the thread count.
-//! * Errors are reported for the first failing point in input order (not the first to fail in
-//!   time), for the same reason.
+//! * A point that fails (an aerodynamic table asked outside its range, an overflowing
+//!   linearization) is kept as a row with [`AlphaPoint::error`]; the other points are computed
+//!   regardless. Errors that end the sweep (a model build, a cycle detail) are reported for the
+//!   first failing item in input order (not the first to fail in time), for the same reason.
 
 use crate::detail::{CycleDetail, cycle_detail};
 use crate::error::SweepError;
@@ -56,31 +58,46 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
     let build = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
-    let points = first_error(
-        (0..n_points)
-            .into_par_iter()
-            .map(|k| {
-                let (ci, fi, ai) = (k / (nf * na), (k / na) % nf, k % na);
-                let p = point(
-                    models[ci].as_ref(),
-                    &spec.configurations[ci],
-                    &spec.flights[fi],
-                    spec.alphas[ai],
-                    &spec.options,
-                )
-                .map(|(iteration, linear, origin)| AlphaPoint {
-                    configuration: ci,
-                    flight: fi,
-                    alpha: spec.alphas[ai],
-                    iteration,
-                    linear,
+    // A failing point is a row with its reason, never the end of the sweep (issue 13).
+    let points: Vec<AlphaPoint> = (0..n_points)
+        .into_par_iter()
+        .map(|k| {
+            let (ci, fi, ai) = (k / (nf * na), (k / na) % nf, k % na);
+            let base = AlphaPoint {
+                configuration: ci,
+                flight: fi,
+                alpha: spec.alphas[ai],
+                iteration: None,
+                linear: None,
+                origin: None,
+                error: None,
+            };
+            let p = match point(
+                models[ci].as_ref(),
+                &spec.configurations[ci],
+                &spec.flights[fi],
+                spec.alphas[ai],
+                &spec.options,
+            ) {
+                Ok((iteration, linear, origin)) => AlphaPoint {
+                    iteration: Some(iteration),
+                    linear: Some(linear),
                     origin,
-                });
-                progress.advance(1);
-                p
-            })
-            .collect(),
-    )?;
+                    ..base
+                },
+                Err(e) => AlphaPoint {
+                    error: Some(match e {
+                        // The row already names configuration, flight and α.
+                        SweepError::Point { source, .. } => source.to_string(),
+                        other => other.to_string(),
+                    }),
+                    ..base
+                },
+            };
+            progress.advance(1);
+            p
+        })
+        .collect();
     let points_time = t1.elapsed().as_secs_f64();
 
     let t2 = Instant::now();
@@ -242,10 +259,11 @@ fn series(
     let mut max_amplitude: Option<MaxAmplitude> = None;
     let mut range: Option<(f64, f64)> = None;
     for p in points {
-        match &p.iteration.outcome {
-            OuterOutcome::Converged { .. } => counts.limit_cycle += 1,
-            OuterOutcome::NoLimitCycle { .. } => counts.no_limit_cycle += 1,
-            OuterOutcome::NotConverged { .. } => counts.not_converged += 1,
+        match p.iteration.as_ref().map(|i| &i.outcome) {
+            Some(OuterOutcome::Converged { .. }) => counts.limit_cycle += 1,
+            Some(OuterOutcome::NoLimitCycle { .. }) => counts.no_limit_cycle += 1,
+            Some(OuterOutcome::NotConverged { .. }) => counts.not_converged += 1,
+            None => counts.failed += 1,
         }
         if let Some(cy) = p.wing_rock() {
             // Strictly greater: the first α of equal amplitude wins, whatever the order of work.
@@ -303,7 +321,7 @@ fn detail_points(points: &[AlphaPoint], series: &[Series], sel: &DetailSelection
 }
 
 fn detail(p: &AlphaPoint, c: &Configuration, o: &SweepOptions) -> Result<CycleDetail, SweepError> {
-    let OuterOutcome::Converged { cycle, case, .. } = &p.iteration.outcome else {
+    let Some(OuterOutcome::Converged { cycle, case, .. }) = p.iteration.as_ref().map(|i| &i.outcome) else {
         return Err(SweepError::detail(&c.name, p.alpha, "no converged limit cycle"));
     };
     let parts = cycle_detail(case, cycle, o.outer.dof, o.outer.kinematics, &o.detail)

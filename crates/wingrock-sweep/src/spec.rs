@@ -116,6 +116,9 @@ impl Default for DetailOptions {
 /// Options of a sweep.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepOptions {
+    /// Memory budget of the aerodynamic models, bytes: [`SweepSpec::validate`] refuses a sweep
+    /// whose [`SweepSpec::model_memory_estimate`] exceeds it, before anything is built.
+    pub max_model_memory: u64,
     /// The outer iteration at each point (its `dof` is the sweep's).
     pub outer: OuterIterationOptions,
     /// The onset search (its `dof` is replaced by `outer.dof`).
@@ -133,6 +136,7 @@ impl Default for SweepOptions {
             onset: OnsetOptions::default(),
             details: DetailSelection::None,
             detail: DetailOptions::default(),
+            max_model_memory: DEFAULT_MAX_MODEL_MEMORY,
         }
     }
 }
@@ -154,12 +158,35 @@ pub struct SweepSpec {
 /// time (each point keeps its iteration history), far above any plot's need.
 pub const MAX_POINTS: usize = 100_000;
 
+/// Default [`SweepOptions::max_model_memory`]: 4 GiB. Every configuration's factored influence
+/// matrix is kept for the whole sweep (the onset search reuses it), so the peak is their sum:
+/// a symmetric lattice of n vortices holds two (n/2)² halves, 4n² bytes (268 MiB at the 8192
+/// cap; 287 MB measured per configuration in issue 13), an asymmetric one 8n². 4 GiB admits 15
+/// configurations at the vortex cap, or any number of the fixtures' lattices (≤ 2·10³ vortices,
+/// 16 MB each), and stays below the memory of a small CI runner.
+pub const DEFAULT_MAX_MODEL_MEMORY: u64 = 4 << 30;
+
 fn invalid(field: &'static str, value: f64, expected: &'static str) -> SweepError {
     SweepError::InvalidInput { field, value, expected }
 }
 
 impl SweepSpec {
-    /// Check the spec before anything is built.
+    /// Bytes the configurations' aerodynamic models will hold at once (their influence
+    /// matrices; see [`DEFAULT_MAX_MODEL_MEMORY`]), from the lattices alone (nothing is
+    /// factored). Derivative tables and prebuilt models count as 0.
+    pub fn model_memory_estimate(&self) -> Result<u64, SweepError> {
+        let mut total = 0u64;
+        for c in &self.configurations {
+            total = total.saturating_add(c.aero.memory_estimate().map_err(|source| SweepError::Build {
+                configuration: c.name.clone(),
+                source,
+            })?);
+        }
+        Ok(total)
+    }
+
+    /// Check the spec before anything is built, including the memory estimate against
+    /// [`SweepOptions::max_model_memory`].
     pub fn validate(&self) -> Result<(), SweepError> {
         if self.configurations.is_empty() {
             return Err(invalid("sweep.configurations", 0.0, "at least one configuration"));
@@ -216,6 +243,14 @@ impl SweepSpec {
             if v < min {
                 return Err(invalid(field, v as f64, "a larger count (see DetailOptions)"));
             }
+        }
+        let need = self.model_memory_estimate()?;
+        if need > self.options.max_model_memory {
+            return Err(SweepError::MemoryBudget {
+                configurations: self.configurations.len(),
+                estimate_mib: need.div_ceil(1 << 20),
+                budget_mib: self.options.max_model_memory >> 20,
+            });
         }
         if let DetailSelection::Alphas(list) = &self.options.details {
             for &a in list {
