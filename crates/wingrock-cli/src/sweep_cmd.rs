@@ -349,6 +349,7 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
             );
             row.push(rec.iterations.to_string());
             row.push(match (&p.reason, p.stable) {
+                (Some(reason), _) if p.status == "error" => format!("error: {reason}"),
                 (Some(reason), _) => reason.clone(),
                 (None, Some(true)) => "stable limit cycle (wing rock)".into(),
                 (None, _) => "unstable cycle (a threshold)".into(),
@@ -403,6 +404,12 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
         &rows,
     ));
     for s in &r.series {
+        if s.counts.failed > 0 {
+            out.push_str(&format!(
+                "note ({}, {}): {} point(s) ended in an error (rows above)\n",
+                r.configurations[s.configuration].name, r.flights[s.flight].name, s.counts.failed
+            ));
+        }
         if let Some(n) = &s.onset_note {
             out.push_str(&format!(
                 "note ({}, {}): {n}\n",

@@ -97,7 +97,7 @@ fn predict_1dof(case: &Case, kinematics: Kinematics) -> Result<(Outcome, Option<
         Outcome::NoLimitCycle {
             reason: NoLimitCycleReason::NoAdmissibleRoot {
                 roots_found: 0,
-                detail: "the linear damping vanishes (derivatives.Cl_p0 = 0): Eq. 9 gives A = 0, the trim is neutrally stable to first order".into(),
+                detail: "A <= 0 (A = 0): the linear damping vanishes (derivatives.Cl_p0 = 0), so Eq. 9 has no cycle and the trim is neutrally stable to first order".into(),
             },
         }
     } else if d.cl0 == 0.0 && kinematics == Kinematics::Paper {

@@ -117,7 +117,7 @@ fn consistent_reading_reproduces_eq9_at_every_alpha() {
         assert_relative_eq!(c.omega, omega, max_relative = 1e-10);
         assert!(c.stable);
         // Spec §3: R3 converges in 2 iterations for the Eq. 3 model.
-        assert_eq!(p.iteration.iterations(), 2);
+        assert_eq!(p.iteration.as_ref().unwrap().iterations(), 2);
     }
     let s = &r.series[0];
     assert_eq!(s.counts.limit_cycle, alphas.len());
@@ -348,7 +348,8 @@ fn potential_lattice_runs_and_shares_one_model() {
     );
     for p in &r.points {
         // Potential flow damps roll (C_lp < 0) and restores (C_lβ < 0) at every α.
-        assert!(p.linear.cl_p < 0.0 && p.linear.cl_beta < 0.0, "{:?}", p.linear);
+        let linear = p.linear.as_ref().unwrap();
+        assert!(linear.cl_p < 0.0 && linear.cl_beta < 0.0, "{linear:?}");
         assert_eq!(p.origin.as_ref().map(|o| o.origin_stable), Some(true));
         assert!(p.cycle().is_none(), "no wing rock from potential flow");
     }
@@ -383,9 +384,13 @@ fn bad_specs_are_errors() {
     assert!(run(&s, &Silent).unwrap_err().to_string().contains("speed"));
     let mut s = good.clone();
     s.alphas = deg(&[60.0]);
-    // Outside the table: the aerodynamic model refuses to extrapolate.
-    let e = run(&s, &Silent).unwrap_err().to_string();
-    assert!(e.contains("alpha = 60"), "{e}");
+    // Outside the table: the aerodynamic model refuses to extrapolate. Issue 13: that is a row
+    // with its reason (the other points would still be computed), not the end of the sweep.
+    let r = run(&s, &Silent).unwrap();
+    let e = r.points[0].error.as_deref().unwrap_or_default();
+    assert_eq!(r.points[0].status(), "error");
+    assert!(e.contains("alpha") && e.contains("1.047"), "{e}");
+    assert_eq!(r.series[0].counts.failed, 1);
     let mut s = good;
     s.options.details = DetailSelection::Alphas(deg(&[31.0]));
     assert!(run(&s, &Silent).is_err());
