@@ -22,8 +22,10 @@ pub struct RawGeometry {
     inner_sweep_deg: Option<f64>,
     outer_sweep_deg: Option<f64>,
     break_span: Option<f64>,
-    leading_edge: Option<Vec<[f64; 2]>>,
-    trailing_edge: Option<Vec<[f64; 2]>>,
+    // Lists, not `[f64; 2]`: serde's fixed arrays ignore extra elements (issue 13:
+    // `[x, y, 3.0]` was accepted); `xy_points` checks the length and names the point.
+    leading_edge: Option<Vec<Vec<f64>>>,
+    trailing_edge: Option<Vec<Vec<f64>>>,
     incidence_deg: Option<f64>,
     moment_ref_x: Option<f64>,
     moment_ref_z: Option<f64>,
@@ -223,12 +225,16 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
         _ => {
             let le = g
                 .leading_edge
-                .clone()
+                .as_deref()
                 .ok_or("missing key geometry.leading_edge: expected a list of [x, y] points from root to tip")?;
             let te = g
                 .trailing_edge
-                .clone()
+                .as_deref()
                 .ok_or("missing key geometry.trailing_edge: expected a list of [x, y] points from root to tip")?;
+            let (le, te) = (
+                xy_points("geometry.leading_edge", le)?,
+                xy_points("geometry.trailing_edge", te)?,
+            );
             Wing::polygon(le, te).map_err(e)?
         }
     };
@@ -310,4 +316,19 @@ pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
     };
 
     Ok((spec, wake))
+}
+
+/// `[[x, y], ...]` with exactly two numbers per point.
+fn xy_points(field: &str, points: &[Vec<f64>]) -> Result<Vec<[f64; 2]>, String> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match p.as_slice() {
+            &[x, y] => Ok([x, y]),
+            other => Err(format!(
+                "invalid {field}[{i}]: {} element(s): expected a point [x, y] of exactly two numbers",
+                other.len()
+            )),
+        })
+        .collect()
 }

@@ -75,6 +75,7 @@ struct RawSweep {
     speeds: Option<Vec<f64>>,
     loops_alpha_deg: Option<toml::Value>,
     configuration: Option<Vec<toml::Table>>,
+    max_memory_mib: Option<i64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -250,6 +251,16 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
     };
     let mut speeds = vec![speed];
     let sweep = raw.sweep.as_ref();
+    let max_model_memory = match sweep.and_then(|s| s.max_memory_mib) {
+        None => wingrock_sweep::spec::DEFAULT_MAX_MODEL_MEMORY,
+        // 1 MiB to 1 TiB: a budget, not an allocation.
+        Some(m) if (1..=1 << 20).contains(&m) => (m as u64) << 20,
+        Some(m) => {
+            return Err(format!(
+                "invalid sweep.max_memory_mib = {m}: expected a memory budget of 1 to 1048576 MiB"
+            ));
+        }
+    };
     if let Some(list) = sweep.and_then(|s| s.speeds.as_ref()) {
         if list.is_empty() || list.len() > MAX_SPEEDS {
             return Err(format!(
@@ -342,6 +353,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
                 ..Default::default()
             },
             details,
+            max_model_memory,
             ..Default::default()
         },
     };

@@ -551,10 +551,29 @@ fn write_outputs(dir: &Path, case: &SweepCase, r: &SweepResult, records: &[Sweep
     };
     let json = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())? + "\n";
     write(dir, "results.json", &json)?;
+    let mut used = std::collections::HashSet::new();
     for (name, svg) in plots(case, r, records)? {
-        write(dir, &name, &svg)?;
+        write(dir, &unique_name(&mut used, &name), &svg)?;
     }
     Ok(())
+}
+
+/// `name`, or `stem-2.svg`, `stem-3.svg`, ... when an earlier file took it: two
+/// configuration names may slug alike ("Wing A", "wing-a"), and a plot must not overwrite
+/// another (issue 13). Names are given in a deterministic order, so the suffixes are too.
+fn unique_name(used: &mut std::collections::HashSet<String>, name: &str) -> String {
+    let (stem, ext) = name.rsplit_once('.').unwrap_or((name, ""));
+    let mut candidate = name.to_string();
+    let mut k = 2;
+    while !used.insert(candidate.clone()) {
+        candidate = if ext.is_empty() {
+            format!("{stem}-{k}")
+        } else {
+            format!("{stem}-{k}.{ext}")
+        };
+        k += 1;
+    }
+    candidate
 }
 
 fn series_label(r: &SweepResult, s: &Series) -> String {
