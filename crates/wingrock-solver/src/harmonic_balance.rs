@@ -544,6 +544,16 @@ impl HarmonicBalance {
             }
         }
         for seed in seeds {
+            // A seed outside the searched amplitudes could only give a cycle the filter below
+            // drops; Newton from 1e14 rad only overflows.
+            if !(seed.amplitude.is_finite() && seed.amplitude > 0.0 && seed.amplitude <= opts.amplitude_max) {
+                rejected += 1;
+                notes.push(format!(
+                    "the seed A = {:.4e} rad lies outside (0, {:.4}] rad",
+                    seed.amplitude, opts.amplitude_max
+                ));
+                continue;
+            }
             match self.solve(seed, opts) {
                 Ok(sol) => found.push(sol),
                 Err(reason) => {

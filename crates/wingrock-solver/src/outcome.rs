@@ -130,6 +130,12 @@ impl fmt::Display for NoLimitCycleReason {
                     "no admissible root: {detail} ({roots_found} candidate root(s) rejected)"
                 )
             }
+            Self::NotConverged { iterations, residual } if !residual.is_finite() => {
+                write!(
+                    f,
+                    "not converged after {iterations} iterations (the residual overflowed: the case's scales are beyond the iteration's range)"
+                )
+            }
             Self::NotConverged { iterations, residual } => {
                 write!(
                     f,

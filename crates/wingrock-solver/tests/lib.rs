@@ -12,3 +12,4 @@ mod outer_iteration;
 mod paper3dof;
 mod predict;
 mod properties;
+mod reliability;
