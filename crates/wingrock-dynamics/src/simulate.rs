@@ -250,6 +250,10 @@ pub const REST_FRACTION: f64 = 1e-7;
 const REST_NOISE_FACTOR: f64 = 1e4;
 /// The rest fraction never exceeds this: at least four decades of decay mean rest.
 const REST_FRACTION_MAX: f64 = 1e-4;
+/// An unsettled run whose last cycle amplitude is below [`amplitude_floor`] and at most this
+/// fraction of the largest amplitude seen is judged [`Verdict::Decays`]: a decade of decay into
+/// the noise floor.
+pub const NOISE_DECAY_FRACTION: f64 = 0.1;
 /// A maximum whose rise from the preceding minimum is below this fraction of the preceding
 /// fall is a ripple inside a half-swing, not the start of a new cycle (module docs, "Cycles").
 pub const RIPPLE_FRACTION: f64 = 0.1;
@@ -616,6 +620,17 @@ fn run<S: OdeSystem<N>, const N: usize>(
         if !resolved {
             outcome.verdict = Verdict::Unresolved;
         }
+    }
+    // An unsettled motion whose last cycle is below the floor, and a decade below the largest
+    // amplitude seen, has decayed into the integrator's noise (where neither the decay test
+    // nor the rest test can fire): that is evidence of decay, not of a cycle.
+    if outcome.verdict == Verdict::Unresolved
+        && !settled
+        && amps
+            .last()
+            .is_some_and(|&a| a < floor && a <= NOISE_DECAY_FRACTION * ext.amp_scale)
+    {
+        outcome.verdict = Verdict::Decays;
     }
     let steps = {
         let st = solver.stats();

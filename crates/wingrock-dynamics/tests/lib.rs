@@ -1,5 +1,6 @@
 //! Integration tests of `wingrock-dynamics` (one binary; each module covers one area).
 
+mod budgets;
 mod common;
 mod conversions;
 mod integrator;
