@@ -404,6 +404,20 @@ pub(crate) fn check_derived(case: &Case, dof: DofChoice, alpha_deg: f64) -> Resu
             ));
         }
     }
+    // Eq. 9's denominator multiplies the roll frequency by L_pp: both must stay in range.
+    let omega = (f.alpha_s.sin() * dim.l.beta.abs()).sqrt();
+    let eq9 = [
+        ("Omega = sqrt(sin(alpha) |L_beta|)", omega),
+        ("Omega L_pp (Eq. 9)", omega * dim.l.pp),
+        ("Omega^2 L_pp", omega * omega * dim.l.pp),
+    ];
+    for (what, x) in eq9 {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid case at alpha_deg = {alpha_deg:?}: {what} = {x:?} overflows (from derivatives.Cl_beta, derivatives.Cl_pp, {ROLL}): expected values whose product stays within f64 range"
+            ));
+        }
+    }
     if dof == DofChoice::Three {
         let bar = BarredDerivatives::from_dimensional(&dim, case);
         // The inertia coupling of Eq. 15 mixes the roll and yaw rows; name both.

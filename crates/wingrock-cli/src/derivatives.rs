@@ -176,20 +176,8 @@ fn alpha_list(field: &str, v: &toml::Value) -> Result<Vec<f64>, String> {
 }
 
 /// One line for a TOML parse error: the message, and the line it points at.
-fn toml_error(e: &toml::de::Error, text: &str) -> String {
-    let msg = e.message().trim().replace('\n', " ");
-    match e.span() {
-        Some(span) => {
-            let start = span.start.min(text.len());
-            let line = text[..start].matches('\n').count() + 1;
-            format!("line {line}: {msg}")
-        }
-        None => msg,
-    }
-}
-
 fn parse(text: &str, default_name: &str, cli_alphas: &[f64]) -> Result<AeroCase, String> {
-    let raw: RawCase = toml::from_str(text).map_err(|e| toml_error(&e, text))?;
+    let raw: RawCase = toml::from_str(text).map_err(|e| crate::case::one_line_toml_error(&e, text))?;
     match raw.units.as_deref() {
         Some("US" | "SI") => {}
         Some(u) => return Err(format!("invalid units = \"{u}\": expected \"US\" or \"SI\"")),

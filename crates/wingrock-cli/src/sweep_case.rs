@@ -338,6 +338,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
         }
     };
     let experiment = raw.experiment.as_ref().map(experiment).transpose()?;
+    check_table_scales(&configurations, &flights, dof)?;
 
     let spec = SweepSpec {
         configurations,
@@ -525,6 +526,55 @@ const THREE_DOF: [&str; 9] = [
 /// `[derivatives]` as a table against α: with `alpha_deg` (a strictly increasing list) every key
 /// is a number (the same at every α) or a list with one value per α; without it every key is a
 /// number and the set holds at every swept α.
+/// The derived-quantity overflow check of `predict` cases ([`crate::case::check_derived`]) for
+/// every derivative-table row, configuration and flight, so that an overflow names the user's
+/// keys when the case is read instead of surfacing as an infinite Omega^2 at one point.
+fn check_table_scales(configurations: &[Configuration], flights: &[FlightPoint], dof: Dof) -> Result<(), String> {
+    let choice = match dof {
+        Dof::One => crate::case::DofChoice::One,
+        Dof::Three => crate::case::DofChoice::Three,
+    };
+    for c in configurations {
+        let AeroSource::Polynomial { table, span, area } = &c.aero else {
+            continue;
+        };
+        let col = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(0.0, |v| v[i]);
+        for (i, &alpha) in table.alpha.iter().enumerate() {
+            let derivatives = wingrock_dynamics::Derivatives {
+                cl0: col(&table.cl0, i),
+                cl_beta: col(&table.cl_beta, i),
+                cl_p0: col(&table.cl_p0, i),
+                cl_pbeta: col(&table.cl_pbeta, i),
+                cl_pp: col(&table.cl_pp, i),
+                cl_r: col(&table.cl_r, i),
+                cn0: col(&table.cn0, i),
+                cn_beta: col(&table.cn_beta, i),
+                cn_p0: col(&table.cn_p0, i),
+                cn_pbeta: col(&table.cn_pbeta, i),
+                cn_pp: col(&table.cn_pp, i),
+                cn_r: col(&table.cn_r, i),
+                cy0: col(&table.cy0, i),
+                cy_beta: col(&table.cy_beta, i),
+                cy_p: col(&table.cy_p, i),
+                cy_r: col(&table.cy_r, i),
+            };
+            for f in flights {
+                let case = wingrock_dynamics::Case {
+                    flight: f.at(alpha),
+                    mass: c.mass,
+                    reference: wingrock_dynamics::ReferenceGeometry {
+                        area: *area,
+                        span: *span,
+                    },
+                    derivatives,
+                };
+                crate::case::check_derived(&case, choice, alpha.to_degrees()).map_err(|e| e.0)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 fn derivative_table(d: &toml::Table, dof: Dof, alphas_deg: &[f64]) -> Result<DerivativeTable, String> {
     for key in d.keys() {
         if key != "alpha_deg" && !DERIVATIVE_KEYS.contains(&key.as_str()) {

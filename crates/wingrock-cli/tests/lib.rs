@@ -4,6 +4,7 @@ mod aero;
 mod bad_input;
 mod derivatives;
 mod predict;
+mod reliability;
 mod simulate;
 mod support;
 mod sweep;

@@ -118,6 +118,10 @@ impl fmt::Display for NoLimitCycleReason {
                 "A <= 0 (A = {amplitude:.6} rad = {:.3} deg): the linear and nonlinear damping have the same sign",
                 amplitude.to_degrees()
             ),
+            Self::OmegaSquaredNotPositive { omega_squared } if !omega_squared.is_finite() => write!(
+                f,
+                "Omega^2 is not a finite number: the roll stiffness sin(alpha) L_beta overflowed (a derivative times q-bar S b / Ixx beyond the f64 range)"
+            ),
             Self::OmegaSquaredNotPositive { omega_squared } => {
                 write!(
                     f,
