@@ -53,14 +53,27 @@
 //!     fraction is raised above the integrator's noise floor for small motions (see
 //!     `REST_NOISE_FACTOR` in the source), so the test is reached in finite time: the old
 //!     fraction $10^{-9}$ lay below that floor at the default tolerances.
-//! * [`Verdict::LimitCycle`] ([`StopReason::Settled`]): amplitude and period settled.
+//! * [`Verdict::LimitCycle`] ([`StopReason::Settled`]): amplitude and period settled, **and**
+//!   the evidence holds: the last cycle's half range is at least [`amplitude_floor`]
+//!   ($100\,a_{tol}/\text{settle\_tol}$, 1e-4 rad at the defaults: below it the settling test
+//!   cannot tell a settled cycle from integration noise) and its period is finite and positive.
+//!   A settled run without that evidence is [`Verdict::Unresolved`].
 //!
-//! A run that reaches `max_cycles` or `max_time` first is reported with `settled = false` and
-//! [`StopReason::MaxCycles`] or [`StopReason::MaxTime`]; its verdict is then a best guess: with
-//! cycles, [`Verdict::Decays`] if the last amplitudes extrapolate geometrically to below a
-//! tenth of the last one, else [`Verdict::LimitCycle`]; without any cycle (a creep),
-//! [`Verdict::Decays`] if every rate has fallen from its largest value, else (one is still
-//! growing) [`Verdict::Diverges`].
+//! **Budgets** (docs/budgets.md). Simulated time and cycles do not bound work: a stiff case takes
+//! arbitrarily many steps per second. Every run therefore also stops on
+//! [`SimOptions::max_steps`] ([`StopReason::StepBudget`], default [`DEFAULT_MAX_STEPS`]), on an
+//! optional wall-clock [`SimOptions::max_wall`] ([`StopReason::WallBudget`]), and after
+//! [`STIFF_STEPS_MAX`] consecutive steps at DOPRI5's stability limit (the `dopri5.f` stiffness
+//! test, [`StopReason::Stiff`]).
+//!
+//! A run that stops before a verdict (`max_cycles`, `max_time`, a budget, stiffness) has
+//! `settled = false`. Its verdict needs evidence too: with cycles, [`Verdict::Decays`] if the
+//! last amplitudes extrapolate geometrically to below a tenth of the last one, or if the last
+//! cycle is below [`amplitude_floor`] and at most [`NOISE_DECAY_FRACTION`] of the largest
+//! amplitude seen (it decayed into the noise floor, where neither decay test can fire), else
+//! [`Verdict::Unresolved`] (an unsettled amplitude is no evidence of a cycle); without any
+//! cycle (a creep), [`Verdict::Decays`] if every rate has fallen from its largest value, else
+//! (one is still growing) [`Verdict::Diverges`].
 
 use crate::eom::{RollModel, ThreeDof};
 use crate::error::{DynamicsError, finite, positive};
