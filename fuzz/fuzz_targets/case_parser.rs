@@ -29,6 +29,11 @@ fuzz_target!(|data: &[u8]| {
         for &a in &s.spec.alphas {
             assert!(a.is_finite() && a > 0.0 && a < std::f64::consts::FRAC_PI_2, "sweep alpha {a}");
         }
-        s.spec.validate().expect("a parsed sweep spec validates");
+        // The model-memory estimate is checked when the sweep runs (issue 13), not when it is
+        // parsed: a parsed spec may exceed the budget, and nothing else.
+        match s.spec.validate() {
+            Ok(()) | Err(wingrock_sweep::SweepError::MemoryBudget { .. }) => {}
+            Err(e) => panic!("a parsed sweep spec validates: {e}"),
+        }
     }
 });
