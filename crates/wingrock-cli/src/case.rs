@@ -350,14 +350,26 @@ pub(crate) fn check_derived(case: &Case, dof: DofChoice, alpha_deg: f64) -> Resu
     let mut scales = vec![
         ("q-bar = density speed^2 / 2", q, FLIGHT),
         ("q-bar S b / Ixx", q * s * b / case.mass.ixx, ROLL),
-        ("q-bar S b^2 / (2 Ixx V)", q * s * b * b / (2.0 * case.mass.ixx * v), ROLL),
-        ("q-bar S b^3 / (4 Ixx V^2)", q * s * b * b * b / (4.0 * case.mass.ixx * v * v), ROLL),
+        (
+            "q-bar S b^2 / (2 Ixx V)",
+            q * s * b * b / (2.0 * case.mass.ixx * v),
+            ROLL,
+        ),
+        (
+            "q-bar S b^3 / (4 Ixx V^2)",
+            q * s * b * b * b / (4.0 * case.mass.ixx * v * v),
+            ROLL,
+        ),
     ];
     if dof == DofChoice::Three {
         scales.extend([
             ("q-bar S b / Izz", q * s * b / case.mass.izz, YAW),
             ("q-bar S / (m V)", q * s / (case.mass.mass * v), SIDE),
-            ("q-bar S b / (2 m V^2)", q * s * b / (2.0 * case.mass.mass * v * v), SIDE),
+            (
+                "q-bar S b / (2 m V^2)",
+                q * s * b / (2.0 * case.mass.mass * v * v),
+                SIDE,
+            ),
             ("g / V", f.gravity / v, "flight.gravity, flight.speed"),
         ]);
     }

@@ -141,7 +141,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
                 report.failed += 1;
                 report
                     .first_error
-                    .get_or_insert_with(|| format!("alpha = {alpha_deg} deg: {e}"));
+                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
                 records.push(PredictRecord::failed(alpha_deg, cf.dof.number(), method, e));
                 continue;
             }
@@ -243,11 +243,11 @@ fn simulate_note(m: &LimitCycleMeasurement) -> Option<String> {
             format!("run ended after {at} before amplitude and period settled; raise --cycles")
         }
         StopReason::StepBudget => format!(
-            "run used its work budget of integrator steps ({at}) before amplitude and period settled; raise --max-steps"
+            "run used its work budget of integrator steps ({at}) before amplitude and period settled; raise --max-steps (or --max-total-steps)"
         ),
-        StopReason::WallBudget => format!(
-            "run used its wall-clock budget ({at}) before amplitude and period settled; raise --max-seconds"
-        ),
+        StopReason::WallBudget => {
+            format!("run used its wall-clock budget ({at}) before amplitude and period settled; raise --max-seconds")
+        }
         StopReason::Stiff => format!(
             "stiff case: {STIFF_STEPS_MAX} consecutive integrator steps were limited by stability (h |lambda| > 3.25), not accuracy ({at}): a fast decaying mode is orders of magnitude faster than the motion, and the explicit integrator cannot resolve the motion in bounded work"
         ),
@@ -265,6 +265,12 @@ fn simulate_note(m: &LimitCycleMeasurement) -> Option<String> {
     })
 }
 
+/// Default `--max-total-steps`: the integrator steps of one whole `simulate` run, over all its
+/// angles of attack. 10⁹ steps is about 5 minutes at ≈ 0.27 µs per step (release build); a
+/// 10 000-point run of the reference case (≈ 6·10⁴ steps each, 84 s measured) fits in it,
+/// while 10 000 points of cases that each use the per-point budget (10⁷) would take hours.
+pub const DEFAULT_MAX_TOTAL_STEPS: u64 = 1_000_000_000;
+
 /// Work limits of one `simulate` point, from the command line.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct SimulateLimits {
@@ -274,6 +280,8 @@ pub struct SimulateLimits {
     pub max_steps: Option<usize>,
     /// `--max-seconds`.
     pub max_seconds: Option<f64>,
+    /// `--max-total-steps`.
+    pub max_total_steps: Option<u64>,
 }
 
 /// `wingrock simulate`. A point that fails is a row with status "error" and its reason.
@@ -313,6 +321,14 @@ pub fn simulate(
         }
         opts.max_wall = Some(Duration::from_secs_f64(s));
     }
+    let total_budget = match limits.max_total_steps {
+        Some(0) => {
+            return Err("invalid --max-total-steps = 0: expected a positive number of integrator steps".into());
+        }
+        Some(n) => n,
+        None => DEFAULT_MAX_TOTAL_STEPS,
+    };
+    let mut total_used = 0u64;
     let alphas = match alpha_deg {
         Some(a) => vec![check_alpha("--alpha-deg", a).map_err(|e| e.to_string())?],
         None => cf.alphas_deg.clone(),
@@ -324,11 +340,25 @@ pub fn simulate(
         ..Report::default()
     };
     for alpha_deg in alphas {
-        let simulated = cf.case_at(alpha_deg).map_err(|e| e.to_string()).and_then(|case| {
+        // The run-wide budget streams the work: each point gets what is left of it, and once it
+        // is spent the remaining points are error rows rather than an open-ended run.
+        let left = total_budget.saturating_sub(total_used);
+        let opts = SimOptions {
+            max_steps: opts.max_steps.min(usize::try_from(left).unwrap_or(usize::MAX)),
+            ..opts
+        };
+        let simulated = if left == 0 {
+            Err(format!(
+                "not simulated: the run's budget of {total_budget} integrator steps (--max-total-steps) is spent"
+            ))
+        } else {
+            cf.case_at(alpha_deg).map_err(|e| e.to_string())
+        }
+        .and_then(|case| {
             match cf.dof {
-                DofChoice::One => case.validate_1dof().and_then(|()| {
-                    simulate_roll(&Eq5Roll::from_case(&case, cf.kinematics), phi0, 0.0, &opts)
-                }),
+                DofChoice::One => case
+                    .validate_1dof()
+                    .and_then(|()| simulate_roll(&Eq5Roll::from_case(&case, cf.kinematics), phi0, 0.0, &opts)),
                 DofChoice::Three => case.validate_3dof().and_then(|()| {
                     simulate_3dof(
                         &ThreeDof::from_case(&case, cf.kinematics),
@@ -340,12 +370,15 @@ pub fn simulate(
             .map_err(|e| e.to_string())
         });
         let m: LimitCycleMeasurement = match simulated {
-            Ok(m) => m,
+            Ok(m) => {
+                total_used += m.steps as u64;
+                m
+            }
             Err(e) => {
                 report.failed += 1;
                 report
                     .first_error
-                    .get_or_insert_with(|| format!("alpha = {alpha_deg} deg: {e}"));
+                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
                 records.push(SimulateRecord {
                     alpha_deg,
                     dof: cf.dof.number(),

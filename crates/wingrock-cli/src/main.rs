@@ -67,6 +67,10 @@ enum Command {
         /// Wall-clock budget per angle of attack, s (default: none; the step budget bounds work).
         #[arg(long = "max-seconds", allow_hyphen_values = true)]
         max_seconds: Option<f64>,
+        /// Work budget of the whole run, integrator steps over every angle of attack (default
+        /// 1000000000); points after it is spent are error rows.
+        #[arg(long = "max-total-steps")]
+        max_total_steps: Option<u64>,
         /// Print a JSON array (one object per angle of attack) instead of a table.
         #[arg(long)]
         json: bool,
@@ -216,11 +220,7 @@ fn main() -> ExitCode {
     };
     let mut strict = false;
     let result: Result<Report, String> = match cli.command {
-        Command::Predict {
-            case,
-            json,
-            strict: s,
-        } => {
+        Command::Predict { case, json, strict: s } => {
             strict = s;
             commands::predict(&case, json)
         }
@@ -231,6 +231,7 @@ fn main() -> ExitCode {
             cycles,
             max_steps,
             max_seconds,
+            max_total_steps,
             json,
             strict: s,
         } => {
@@ -239,6 +240,7 @@ fn main() -> ExitCode {
                 cycles,
                 max_steps,
                 max_seconds,
+                max_total_steps,
             };
             commands::simulate(&case, alpha_deg, phi0_deg, limits, json)
         }

@@ -466,7 +466,8 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         failed: records.iter().filter(|r| r.predict.status == "error").count(),
         first_error: records.iter().find(|r| r.predict.status == "error").map(|r| {
             format!(
-                "configuration \"{}\", flight \"{}\", alpha = {} deg: {}",
+                "{}: configuration \"{}\", flight \"{}\", alpha = {} deg: {}",
+                path.display(),
                 r.configuration,
                 r.flight,
                 r.predict.alpha_deg,

@@ -26,7 +26,11 @@ fn one_line_failure(out: &std::process::Output, expect: &[&str]) -> String {
     for e in expect {
         assert!(stderr.contains(e), "{stderr:?} lacks {e:?}");
     }
-    assert!(out.stdout.is_empty(), "stdout: {}", String::from_utf8_lossy(&out.stdout));
+    assert!(
+        out.stdout.is_empty(),
+        "stdout: {}",
+        String::from_utf8_lossy(&out.stdout)
+    );
     stderr
 }
 
@@ -72,7 +76,12 @@ fn stiff_simulations_end_and_say_so() {
         assert_eq!(r["settled"], false, "{r}");
         let stop = r["stop"].as_str().unwrap();
         assert!(stop == "stiff" || stop == "step_budget", "{r}");
-        assert!(r["note"].as_str().unwrap().contains(if stop == "stiff" { "stiff" } else { "budget" }));
+        assert!(
+            r["note"]
+                .as_str()
+                .unwrap()
+                .contains(if stop == "stiff" { "stiff" } else { "budget" })
+        );
     }
 }
 
@@ -83,6 +92,28 @@ fn the_step_budget_is_user_settable() {
     assert_eq!(v[0]["stop"], "step_budget");
     assert!(v[0]["steps"].as_u64().unwrap() <= 2000);
     assert_ne!(v[0]["status"], "limit_cycle");
+    // The run-wide budget: the reference point takes ~6e4 steps, so 1e5 covers the first of
+    // four and part of the second; the rest are error rows, and the run still exits 0.
+    let four = temp_case(
+        "four-alphas",
+        &edit(
+            CONTRACT_CASE,
+            "alpha_deg = 30.0",
+            "alpha_deg = [20.0, 25.0, 30.0, 35.0]",
+        ),
+    );
+    let v = run_json(&[
+        "simulate",
+        four.to_str().unwrap(),
+        "--max-total-steps",
+        "100000",
+        "--json",
+    ]);
+    let rows = v.as_array().unwrap();
+    let used: u64 = rows.iter().filter_map(|r| r["steps"].as_u64()).sum();
+    assert!(used <= 100_000, "{used}");
+    assert_eq!(rows[3]["status"], "error", "{}", rows[3]);
+    assert!(rows[3]["reason"].as_str().unwrap().contains("--max-total-steps"));
     let out = run(&["simulate", path.to_str().unwrap(), "--max-steps", "0"]);
     one_line_failure(&out, &["--max-steps"]);
     let out = run(&["simulate", path.to_str().unwrap(), "--max-seconds", "-1"]);
@@ -174,7 +205,10 @@ fn one_failing_alpha_is_a_row_not_the_end_of_the_run() {
         let out = run(&[cmd, path.to_str().unwrap(), "--strict"]);
         assert!(!out.status.success(), "{cmd} --strict");
         let stderr = String::from_utf8_lossy(&out.stderr);
-        assert!(stderr.contains("1 of 3 points") && stderr.lines().count() == 1, "{stderr}");
+        assert!(
+            stderr.contains("1 of 3 points") && stderr.lines().count() == 1,
+            "{stderr}"
+        );
         assert!(!out.stdout.is_empty(), "{cmd} --strict still prints the rows");
     }
     // Every α failing: nothing computed, one line and a failure.
@@ -221,7 +255,10 @@ fn simulate_verdicts_need_evidence() {
     // And the table header does not print 300 digits.
     let out = run(&["simulate", path.to_str().unwrap(), "--phi0-deg", "1e-300"]);
     let text = String::from_utf8_lossy(&out.stdout);
-    assert!(text.contains("phi0 = 1e-300 deg") && !text.contains("0.000000000000"), "{text}");
+    assert!(
+        text.contains("phi0 = 1e-300 deg") && !text.contains("0.000000000000"),
+        "{text}"
+    );
 }
 
 // ---- messages and output --------------------------------------------------------------------
@@ -260,7 +297,11 @@ fn a_full_disk_is_one_line_not_a_panic() {
 #[test]
 fn a_closed_pipe_ends_quietly() {
     for cmd in ["predict", "sweep"] {
-        let path = fixture(if cmd == "sweep" { "delta80_table_sweep.toml" } else { "delta80_derivatives.toml" });
+        let path = fixture(if cmd == "sweep" {
+            "delta80_table_sweep.toml"
+        } else {
+            "delta80_derivatives.toml"
+        });
         let mut child = Command::new(env!("CARGO_BIN_EXE_wingrock"))
             .args([cmd, path.to_str().unwrap(), "--json"])
             .stdout(Stdio::piped())
@@ -299,7 +340,11 @@ fn no_cycle_reasons_say_which_derivative_is_zero() {
         "Cl_pp = -1.0",
         "Cl_pp = 0.0",
     );
-    let v = run_json(&["predict", temp_case("zero-nonlinear", &text).to_str().unwrap(), "--json"]);
+    let v = run_json(&[
+        "predict",
+        temp_case("zero-nonlinear", &text).to_str().unwrap(),
+        "--json",
+    ]);
     let reason = v[0]["reason"].as_str().unwrap();
     assert!(reason.contains("Cl_pbeta") && reason.contains("Cl_pp"), "{reason}");
     assert!(!reason.contains("inf") && !reason.contains("NaN"), "{reason}");
@@ -334,7 +379,11 @@ fn plot_file_names_do_not_collide() {
         "{}\n[sweep]\n[[sweep.configuration]]\nname = \"wing-a\"\nmass = {{ Ixx = 3.0e-4 }}\n\
          [[sweep.configuration]]\nname = \"WING_A\"\nmass = {{ Ixx = 3.3e-4 }}\n",
         edit(
-            &edit(CONTRACT_CASE, "name = \"80-deg delta free-to-roll model, derivative set\"", "name = \"Wing A\""),
+            &edit(
+                CONTRACT_CASE,
+                "name = \"80-deg delta free-to-roll model, derivative set\"",
+                "name = \"Wing A\""
+            ),
             "alpha_deg = 30.0",
             "alpha_deg = [25.0, 30.0]",
         )
@@ -352,7 +401,11 @@ fn plot_file_names_do_not_collide() {
     names.sort();
     assert_eq!(
         names,
-        ["derivatives_wing-a-2.svg", "derivatives_wing-a-3.svg", "derivatives_wing-a.svg"],
+        [
+            "derivatives_wing-a-2.svg",
+            "derivatives_wing-a-3.svg",
+            "derivatives_wing-a.svg"
+        ],
         "{names:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);

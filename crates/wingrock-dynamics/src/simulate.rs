@@ -619,7 +619,11 @@ fn run<S: OdeSystem<N>, const N: usize>(
 
     let settled = !matches!(
         outcome.stop,
-        StopReason::MaxCycles | StopReason::MaxTime | StopReason::StepBudget | StopReason::WallBudget | StopReason::Stiff
+        StopReason::MaxCycles
+            | StopReason::MaxTime
+            | StopReason::StepBudget
+            | StopReason::WallBudget
+            | StopReason::Stiff
     );
     let floor = amplitude_floor(opts);
     let mut outcome = outcome;

@@ -5,8 +5,8 @@ use crate::common::delta80;
 use std::time::Duration;
 use wingrock_dynamics::reference_cases::flying_wing_76_300fps;
 use wingrock_dynamics::{
-    Eq5Roll, Kinematics, PolynomialRoll, STIFF_STEPS_MAX, SimOptions, StopReason, ThreeDof, Verdict,
-    amplitude_floor, simulate_3dof, simulate_roll,
+    Eq5Roll, Kinematics, PolynomialRoll, STIFF_STEPS_MAX, SimOptions, StopReason, ThreeDof, Verdict, amplitude_floor,
+    simulate_3dof, simulate_roll,
 };
 
 fn roll(case: &wingrock_dynamics::Case) -> Eq5Roll {
@@ -48,7 +48,11 @@ fn the_wall_budget_is_a_typed_stop() {
         ..Default::default()
     };
     let r = simulate_roll(&roll(&delta80()), 0.05, 0.0, &opts).unwrap();
-    assert_eq!((r.stop, r.settled, r.steps), (StopReason::WallBudget, false, 0), "{r:?}");
+    assert_eq!(
+        (r.stop, r.settled, r.steps),
+        (StopReason::WallBudget, false, 0),
+        "{r:?}"
+    );
     assert_ne!(r.verdict, Verdict::LimitCycle);
 }
 
@@ -89,7 +93,13 @@ fn a_limit_cycle_verdict_needs_evidence() {
         assert_eq!(r.verdict, Verdict::Decays, "phi0 = {phi0_deg} deg: {r:?}");
     }
     for phi0_deg in [1e-300, 1e-200] {
-        let r = simulate_roll(&roll(&delta80()), f64::to_radians(phi0_deg), 0.0, &SimOptions::default()).unwrap();
+        let r = simulate_roll(
+            &roll(&delta80()),
+            f64::to_radians(phi0_deg),
+            0.0,
+            &SimOptions::default(),
+        )
+        .unwrap();
         assert_ne!(r.verdict, Verdict::LimitCycle, "phi0 = {phi0_deg} deg: {r:?}");
     }
 }

@@ -42,10 +42,25 @@ pub const EIGEN_MAX_ITERATIONS: usize = 1000;
 
 /// Names of the entries of [`lateral_matrix`], row-major, as the user's derivatives enter them.
 const LATERAL_ENTRY_NAMES: [[&str; 4]; 4] = [
-    ["Y_beta (from CY_beta)", "Y_phi (from gravity, speed, theta_deg)", "Y_p (from CY_p)", "Y_r (from CY_r)"],
+    [
+        "Y_beta (from CY_beta)",
+        "Y_phi (from gravity, speed, theta_deg)",
+        "Y_p (from CY_p)",
+        "Y_r (from CY_r)",
+    ],
     ["", "", "", ""],
-    ["L_beta (from Cl_beta, Cn_beta)", "", "L_p0 (from Cl_p0, Cn_p0)", "L_r (from Cl_r, Cn_r)"],
-    ["N_beta (from Cl_beta, Cn_beta)", "", "N_p0 (from Cl_p0, Cn_p0)", "N_r (from Cl_r, Cn_r)"],
+    [
+        "L_beta (from Cl_beta, Cn_beta)",
+        "",
+        "L_p0 (from Cl_p0, Cn_p0)",
+        "L_r (from Cl_r, Cn_r)",
+    ],
+    [
+        "N_beta (from Cl_beta, Cn_beta)",
+        "",
+        "N_p0 (from Cl_p0, Cn_p0)",
+        "N_r (from Cl_r, Cn_r)",
+    ],
 ];
 
 /// Eigenvalues of [`lateral_matrix`] (re, im), 1/s.
@@ -67,12 +82,10 @@ pub fn lateral_eigenvalues(b: &BarredDerivatives) -> Result<Vec<(f64, f64)>, Sol
             }
         }
     }
-    let schur = Schur::try_new(m, f64::EPSILON, EIGEN_MAX_ITERATIONS).ok_or(
-        SolverError::EigenvaluesNotConverged {
-            max_iterations: EIGEN_MAX_ITERATIONS,
-            largest_entry: m.amax(),
-        },
-    )?;
+    let schur = Schur::try_new(m, f64::EPSILON, EIGEN_MAX_ITERATIONS).ok_or(SolverError::EigenvaluesNotConverged {
+        max_iterations: EIGEN_MAX_ITERATIONS,
+        largest_entry: m.amax(),
+    })?;
     let eig: Vec<(f64, f64)> = schur.complex_eigenvalues().iter().map(|z| (z.re, z.im)).collect();
     // A converged decomposition of a finite matrix can still overflow in the 2×2 blocks'
     // discriminants; an infinite eigenvalue is no answer either.

@@ -6,9 +6,9 @@
 //! $\varphi = A\cos\omega t$, $\psi = A\,\mathrm{Re}(s\,e^{i\omega t})$ (spec §2.5); a positive
 //! phase means the variable *leads* φ.
 
+use crate::exceeds;
 use crate::predict::{Dof, Method};
 use serde::Serialize;
-use crate::exceeds;
 use std::fmt;
 
 /// One limit cycle (a periodic roll oscillation about the symmetric trim).

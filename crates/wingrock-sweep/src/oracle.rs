@@ -7,8 +7,8 @@
 use crate::error::SweepError;
 use std::sync::Arc;
 use wingrock_aero::{
-    AeroError, AeroModel, AeroState, AerodynamicModel, Coefficients, DerivativeTable, FlightState, Geometry,
-    Lattice, LatticeSpec, NonlinearOptions, PolynomialAero, SolverOptions, VortexLatticeOracle,
+    AeroError, AeroModel, AeroState, AerodynamicModel, Coefficients, DerivativeTable, FlightState, Geometry, Lattice,
+    LatticeSpec, NonlinearOptions, PolynomialAero, SolverOptions, VortexLatticeOracle,
 };
 
 /// An aerodynamic model shared between the rayon workers of a sweep.
