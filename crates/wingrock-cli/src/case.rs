@@ -60,6 +60,16 @@ impl fmt::Display for CaseError {
 
 impl std::error::Error for CaseError {}
 
+/// A number for a message: plain for ordinary magnitudes, in exponent form outside
+/// [1e-4, 1e9) so that `1e-300` is not printed with 300 digits (issue 13).
+pub fn num(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 pub(crate) fn err<T>(msg: impl Into<String>) -> Result<T, CaseError> {
     Err(CaseError(msg.into()))
 }
@@ -260,7 +270,10 @@ impl CaseFile {
                     ixz: optional_finite("mass.Ixz", mass.Ixz)?.unwrap_or(0.0),
                 };
                 if m.ixz * m.ixz >= m.ixx * m.izz {
-                    return err(format!("invalid mass.Ixz = {}: expected |Ixz| < sqrt(Ixx Izz)", m.ixz));
+                    return err(format!(
+                        "invalid mass.Ixz = {}: expected |Ixz| < sqrt(Ixx Izz)",
+                        num(m.ixz)
+                    ));
                 }
                 m
             }
@@ -277,7 +290,7 @@ impl CaseFile {
         };
         let theta_deg = optional_finite("flight.theta_deg", flight.theta_deg)?;
         let gravity = match optional_finite("flight.gravity", flight.gravity)? {
-            Some(g) if g < 0.0 => return err(format!("invalid flight.gravity = {g}: expected a number >= 0")),
+            Some(g) if g < 0.0 => return err(format!("invalid flight.gravity = {}: expected a number >= 0", num(g))),
             Some(g) => g,
             None => match units {
                 Units::US => G_US,
@@ -494,7 +507,8 @@ fn derivatives(d: &RawDerivatives, dof: DofChoice) -> Result<Derivatives, CaseEr
     let cl_beta = required("Cl_beta", d.Cl_beta)?;
     if cl_beta >= 0.0 {
         return err(format!(
-            "invalid derivatives.Cl_beta = {cl_beta}: expected Cl_beta < 0 (a restoring rolling moment; without it there is no roll oscillation)"
+            "invalid derivatives.Cl_beta = {}: expected Cl_beta < 0 (a restoring rolling moment; without it there is no roll oscillation)",
+            num(cl_beta)
         ));
     }
     Ok(Derivatives {
@@ -572,18 +586,21 @@ fn alpha_range(field: &str, t: &toml::Table) -> Result<Vec<f64>, CaseError> {
     check_alpha(&format!("{field}.from"), from)?;
     check_alpha(&format!("{field}.to"), to)?;
     if step <= 0.0 {
-        return err(format!("invalid {field}.step = {step}: expected a step > 0 deg"));
+        return err(format!("invalid {field}.step = {}: expected a step > 0 deg", num(step)));
     }
     if to < from {
         return err(format!(
-            "invalid {field} = {{ from = {from}, to = {to} }}: the range is reversed or empty (expected to >= from)"
+            "invalid {field} = {{ from = {}, to = {} }}: the range is reversed or empty (expected to >= from)",
+            num(from),
+            num(to)
         ));
     }
     let intervals = (to - from) / step;
     if intervals + 1.0 > MAX_ALPHA_POINTS as f64 {
         return err(format!(
-            "invalid {field}.step = {step}: the range would give {:.0} angles of attack (at most {MAX_ALPHA_POINTS})",
-            intervals.floor() + 1.0
+            "invalid {field}.step = {}: the range would give {} angles of attack (at most {MAX_ALPHA_POINTS})",
+            num(step),
+            num(intervals.floor() + 1.0)
         ));
     }
     let n = (intervals + 1e-9).floor() as usize + 1;
@@ -598,7 +615,8 @@ pub fn check_alpha(field: &str, alpha_deg: f64) -> Result<f64, CaseError> {
         Ok(alpha_deg)
     } else {
         err(format!(
-            "invalid {field} = {alpha_deg}: expected an angle of attack in (0, 90) deg"
+            "invalid {field} = {}: expected an angle of attack in (0, 90) deg",
+            num(alpha_deg)
         ))
     }
 }
@@ -607,7 +625,7 @@ pub(crate) fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        err(format!("invalid {field} = {v}: expected a finite number"))
+        err(format!("invalid {field} = {}: expected a finite number", num(v)))
     }
 }
 
@@ -615,7 +633,7 @@ pub(crate) fn positive(field: &str, v: Option<f64>) -> Result<f64, CaseError> {
     match v {
         None => err(format!("missing key {field}: expected a finite number > 0")),
         Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-        Some(x) => err(format!("invalid {field} = {x}: expected a finite number > 0")),
+        Some(x) => err(format!("invalid {field} = {}: expected a finite number > 0", num(x))),
     }
 }
 

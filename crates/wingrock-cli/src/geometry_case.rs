@@ -62,7 +62,7 @@ pub(crate) fn need(field: &str, v: Option<f64>, what: &str) -> Result<f64, Strin
     match v {
         None => Err(format!("missing key {field}: expected {what}")),
         Some(x) if x.is_finite() => Ok(x),
-        Some(x) => Err(format!("invalid {field} = {x}: expected {what}")),
+        Some(x) => Err(format!("invalid {field} = {}: expected {what}", crate::case::num(x))),
     }
 }
 
@@ -89,7 +89,10 @@ pub(crate) fn angle_deg(field: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() && v.abs() < 90.0 {
         Ok(v)
     } else {
-        Err(format!("invalid {field} = {v}: expected an angle in (-90, 90) deg"))
+        Err(format!(
+            "invalid {field} = {}: expected an angle in (-90, 90) deg",
+            crate::case::num(v)
+        ))
     }
 }
 

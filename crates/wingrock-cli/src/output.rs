@@ -29,15 +29,7 @@ impl Report {
     }
 }
 
-/// A number for a message: plain for ordinary magnitudes, in exponent form outside
-/// [1e-4, 1e9) so that `1e-300` is not printed with 300 digits.
-pub fn num(x: f64) -> String {
-    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
+pub use crate::case::num;
 
 /// One limit cycle as printed.
 #[derive(Debug, Clone, Serialize)]

@@ -220,7 +220,12 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
     };
     let theta = optional_finite("flight.theta_deg", flight.theta_deg).map_err(|e| e.0)?;
     let gravity = match optional_finite("flight.gravity", flight.gravity).map_err(|e| e.0)? {
-        Some(g) if g < 0.0 => return Err(format!("invalid flight.gravity = {g}: expected a number >= 0")),
+        Some(g) if g < 0.0 => {
+            return Err(format!(
+                "invalid flight.gravity = {}: expected a number >= 0",
+                crate::case::num(g)
+            ));
+        }
         Some(g) => g,
         None => match units {
             Units::US => G_US,

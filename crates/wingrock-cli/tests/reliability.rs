@@ -410,3 +410,17 @@ fn plot_file_names_do_not_collide() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Issue 13: 300-digit numbers appeared in messages (`Ixz = 1e300` printed every digit).
+#[test]
+fn messages_print_extreme_numbers_in_exponent_form() {
+    for (base, from, to, expect) in [
+        (FLYING_WING, "Ixz = 150.0", "Ixz = 1e300", "1e300"),
+        (CONTRACT_CASE, "alpha_deg = 30.0", "alpha_deg = 1e300", "1e300"),
+        (CONTRACT_CASE, "speed = 50.0", "speed = -1e-300", "-1e-300"),
+    ] {
+        let path = temp_case("digits", &edit(base, from, to));
+        let line = one_line_failure(&run(&["predict", path.to_str().unwrap()]), &[expect]);
+        assert!(line.len() < 300 && !line.contains("00000000"), "{line}");
+    }
+}

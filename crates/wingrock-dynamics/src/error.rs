@@ -20,7 +20,7 @@ pub enum DynamicsError {
         expected: &'static str,
     },
     /// The adaptive integrator could not keep the error below tolerance.
-    #[error("integrator step size underflow at t = {time} s (h = {step:e} s)")]
+    #[error("integrator step size underflow at t = {time:?} s (h = {step:e} s)")]
     StepSizeUnderflow {
         /// Simulation time at the failure, s.
         time: f64,
@@ -28,7 +28,7 @@ pub enum DynamicsError {
         step: f64,
     },
     /// The integrator took its maximum number of steps.
-    #[error("integrator exceeded {max_steps} steps at t = {time} s")]
+    #[error("integrator exceeded {max_steps} steps at t = {time:?} s")]
     TooManySteps {
         /// Simulation time at the failure, s.
         time: f64,
@@ -36,7 +36,7 @@ pub enum DynamicsError {
         max_steps: usize,
     },
     /// The state became NaN or infinite.
-    #[error("state became non-finite at t = {time} s")]
+    #[error("state became non-finite at t = {time:?} s")]
     NonFiniteState {
         /// Simulation time at the failure, s.
         time: f64,
