@@ -343,7 +343,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
         }
     };
     let experiment = raw.experiment.as_ref().map(experiment).transpose()?;
-    check_table_scales(&configurations, &flights, dof)?;
+    check_table_scales(&configurations, &flights, &alphas_rad, dof)?;
 
     let spec = SweepSpec {
         configurations,
@@ -533,15 +533,41 @@ const THREE_DOF: [&str; 9] = [
 /// number and the set holds at every swept α.
 /// The derived-quantity overflow check of `predict` cases ([`crate::case::check_derived`]) for
 /// every derivative-table row, configuration and flight, so that an overflow names the user's
-/// keys when the case is read instead of surfacing as an infinite Omega^2 at one point.
-fn check_table_scales(configurations: &[Configuration], flights: &[FlightPoint], dof: Dof) -> Result<(), String> {
+/// keys when the case is read instead of surfacing as an infinite Omega^2 at one point. For a
+/// `[geometry]` configuration the derivatives are not known before the model is built: its
+/// dynamic-pressure and inertia scales are checked (with the geometry's S and b) at every swept α.
+fn check_table_scales(
+    configurations: &[Configuration],
+    flights: &[FlightPoint],
+    alphas: &[f64],
+    dof: Dof,
+) -> Result<(), String> {
     let choice = match dof {
         Dof::One => crate::case::DofChoice::One,
         Dof::Three => crate::case::DofChoice::Three,
     };
     for c in configurations {
-        let AeroSource::Polynomial { table, span, area } = &c.aero else {
-            continue;
+        let (table, span, area) = match &c.aero {
+            AeroSource::Polynomial { table, span, area } => (table, span, area),
+            AeroSource::VortexLattice { geometry, .. } | AeroSource::PotentialLattice { geometry, .. } => {
+                let reference = geometry.reference();
+                for f in flights {
+                    for &alpha in alphas {
+                        let case = wingrock_dynamics::Case {
+                            flight: f.at(alpha),
+                            mass: c.mass,
+                            reference: wingrock_dynamics::ReferenceGeometry {
+                                area: reference.area,
+                                span: reference.span,
+                            },
+                            derivatives: wingrock_dynamics::Derivatives::default(),
+                        };
+                        crate::case::check_derived(&case, choice, alpha.to_degrees()).map_err(|e| e.0)?;
+                    }
+                }
+                continue;
+            }
+            AeroSource::Model(_) => continue,
         };
         let col = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(0.0, |v| v[i]);
         for (i, &alpha) in table.alpha.iter().enumerate() {

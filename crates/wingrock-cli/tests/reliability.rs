@@ -330,6 +330,11 @@ fn derived_overflow_names_the_user_keys() {
         let line = one_line_failure(&run(&["predict", path.to_str().unwrap()]), &[expect]);
         assert!(!line.contains("NaN") && !line.contains("roll."), "{line}");
     }
+    // A geometry sweep checks its scales too (the derivatives come later, from the model).
+    let text = std::fs::read_to_string(fixture("delta80_sweep.toml")).unwrap();
+    let path = temp_case("derived-sweep", &edit(&text, "speed = 50.0", "speed = 1e160"));
+    let line = one_line_failure(&run(&["sweep", path.to_str().unwrap()]), &["flight.speed"]);
+    assert!(!line.contains("pbar_ave"), "{line}");
 }
 
 /// Issue 13: `Cl_pbeta = Cl_pp = 0` said "A = -inf ... same sign".
