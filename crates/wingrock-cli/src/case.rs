@@ -7,13 +7,46 @@
 use serde::Deserialize;
 use std::fmt;
 use std::path::Path;
-use wingrock_dynamics::{Case, Derivatives, FlightCondition, Kinematics, MassProperties, ReferenceGeometry};
+use wingrock_dynamics::{
+    BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, Kinematics, MassProperties,
+    ReferenceGeometry,
+};
 use wingrock_solver::Method;
 
 /// Standard gravity, m/s² (CGPM 1901 conventional value; ISO 80000-3).
 pub(crate) const G_SI: f64 = 9.806_65;
 /// Standard gravity in ft/s² (9.80665 / 0.3048).
 pub(crate) const G_US: f64 = G_SI / 0.3048;
+
+/// Largest case file read, bytes: 1 MiB, 200 times the largest fixture (5 kB) and more than any
+/// hand-written case; a bound on the memory a wrong path (`/dev/urandom`, a binary) can take.
+pub const MAX_CASE_FILE_BYTES: u64 = 1 << 20;
+
+/// Read a case file as UTF-8 text, at most [`MAX_CASE_FILE_BYTES`] (read only that far: a
+/// device that never ends fails at once).
+pub fn read_case_text(path: &Path) -> Result<String, CaseError> {
+    use std::io::Read;
+    let cannot = |e: &dyn fmt::Display| CaseError(format!("cannot read case file {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(|e| cannot(&e))?;
+    let mut bytes = Vec::new();
+    file.take(MAX_CASE_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| cannot(&e))?;
+    if bytes.len() as u64 > MAX_CASE_FILE_BYTES {
+        return err(format!(
+            "cannot read case file {}: larger than {} MiB: expected a TOML case file",
+            path.display(),
+            MAX_CASE_FILE_BYTES >> 20
+        ));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        CaseError(format!(
+            "cannot read case file {}: not UTF-8 text (invalid byte at offset {}): expected a TOML case file",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
+}
 
 /// A case-file problem: one readable line naming the field, the value and what was expected.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,6 +59,16 @@ impl fmt::Display for CaseError {
 }
 
 impl std::error::Error for CaseError {}
+
+/// A number for a message: plain for ordinary magnitudes, in exponent form outside
+/// [1e-4, 1e9) so that `1e-300` is not printed with 300 digits (issue 13).
+pub fn num(x: f64) -> String {
+    if x != 0.0 && x.is_finite() && !(1e-4..1e9).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
 
 pub(crate) fn err<T>(msg: impl Into<String>) -> Result<T, CaseError> {
     Err(CaseError(msg.into()))
@@ -157,8 +200,7 @@ pub struct CaseFile {
 impl CaseFile {
     /// Read and validate a case file.
     pub fn read(path: &Path) -> Result<Self, CaseError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| CaseError(format!("cannot read case file {}: {e}", path.display())))?;
+        let text = read_case_text(path)?;
         let stem = path
             .file_stem()
             .map(|s| s.to_string_lossy().into_owned())
@@ -228,7 +270,10 @@ impl CaseFile {
                     ixz: optional_finite("mass.Ixz", mass.Ixz)?.unwrap_or(0.0),
                 };
                 if m.ixz * m.ixz >= m.ixx * m.izz {
-                    return err(format!("invalid mass.Ixz = {}: expected |Ixz| < sqrt(Ixx Izz)", m.ixz));
+                    return err(format!(
+                        "invalid mass.Ixz = {}: expected |Ixz| < sqrt(Ixx Izz)",
+                        num(m.ixz)
+                    ));
                 }
                 m
             }
@@ -245,7 +290,7 @@ impl CaseFile {
         };
         let theta_deg = optional_finite("flight.theta_deg", flight.theta_deg)?;
         let gravity = match optional_finite("flight.gravity", flight.gravity)? {
-            Some(g) if g < 0.0 => return err(format!("invalid flight.gravity = {g}: expected a number >= 0")),
+            Some(g) if g < 0.0 => return err(format!("invalid flight.gravity = {}: expected a number >= 0", num(g))),
             Some(g) => g,
             None => match units {
                 Units::US => G_US,
@@ -258,7 +303,7 @@ impl CaseFile {
         };
         let derivatives = derivatives(&d, dof)?;
 
-        Ok(Self {
+        let cf = Self {
             name: raw.name.unwrap_or_else(|| default_name.to_string()),
             dof,
             method,
@@ -271,12 +316,24 @@ impl CaseFile {
             mass,
             reference,
             derivatives,
-        })
+        };
+        // Overflow of the derived quantities is a property of the inputs, not of one α: check
+        // it now, at every α, naming the user's keys (issue 13: `speed = 1e160` used to end in
+        // "invalid roll.l0 = NaN").
+        for &a in &cf.alphas_deg {
+            check_derived(&cf.case_at(a)?, dof, a)?;
+        }
+        Ok(cf)
+    }
+
+    /// `derivatives.Cl_0` (which selects the 1-DOF method).
+    pub fn cl0(&self) -> f64 {
+        self.derivatives.cl0
     }
 
     /// The library case at one angle of attack (deg). The pitch attitude defaults to α.
     pub fn case_at(&self, alpha_deg: f64) -> Result<Case, CaseError> {
-        check_alpha("alpha", alpha_deg)?;
+        check_alpha("flight.alpha_deg", alpha_deg)?;
         let alpha = alpha_deg.to_radians();
         Ok(Case {
             flight: FlightCondition {
@@ -290,6 +347,145 @@ impl CaseFile {
             reference: self.reference,
             derivatives: self.derivatives,
         })
+    }
+}
+
+/// Check the derived dimensional quantities of a case for overflow (and the scale factors for
+/// underflow to 0), naming the case keys each comes from.
+pub(crate) fn check_derived(case: &Case, dof: DofChoice, alpha_deg: f64) -> Result<(), CaseError> {
+    let f = &case.flight;
+    let (s, b, v) = (case.reference.area, case.reference.span, f.speed);
+    let q = f.dynamic_pressure();
+    const FLIGHT: &str = "flight.density, flight.speed";
+    const ROLL: &str = "flight.density, flight.speed, reference.area, reference.span, mass.Ixx";
+    const YAW: &str = "flight.density, flight.speed, reference.area, reference.span, mass.Izz";
+    const SIDE: &str = "flight.density, flight.speed, reference.area, mass.mass";
+    let mut scales = vec![
+        ("q-bar = density speed^2 / 2", q, FLIGHT),
+        ("q-bar S b / Ixx", q * s * b / case.mass.ixx, ROLL),
+        (
+            "q-bar S b^2 / (2 Ixx V)",
+            q * s * b * b / (2.0 * case.mass.ixx * v),
+            ROLL,
+        ),
+        (
+            "q-bar S b^3 / (4 Ixx V^2)",
+            q * s * b * b * b / (4.0 * case.mass.ixx * v * v),
+            ROLL,
+        ),
+    ];
+    if dof == DofChoice::Three {
+        scales.extend([
+            ("q-bar S b / Izz", q * s * b / case.mass.izz, YAW),
+            ("q-bar S / (m V)", q * s / (case.mass.mass * v), SIDE),
+            (
+                "q-bar S b / (2 m V^2)",
+                q * s * b / (2.0 * case.mass.mass * v * v),
+                SIDE,
+            ),
+            ("g / V", f.gravity / v, "flight.gravity, flight.speed"),
+        ]);
+    }
+    for (what, x, keys) in scales {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid case: {what} = {x:?} overflows (from {keys}): expected values whose product stays within f64 range"
+            ));
+        }
+        if x == 0.0 && !what.starts_with("g /") {
+            return err(format!(
+                "invalid case: {what} underflows to 0 (from {keys}): expected values whose product is a nonzero f64"
+            ));
+        }
+    }
+    let dim = DimensionalDerivatives::from_case(case);
+    let mut products = vec![
+        ("Cl_0", dim.l.x0),
+        ("Cl_beta", dim.l.beta),
+        ("Cl_p0", dim.l.p0),
+        ("Cl_pbeta", dim.l.pbeta),
+        ("Cl_pp", dim.l.pp),
+    ];
+    if dof == DofChoice::Three {
+        products.extend([
+            ("Cl_r", dim.l.r),
+            ("Cn_0", dim.n.x0),
+            ("Cn_beta", dim.n.beta),
+            ("Cn_p0", dim.n.p0),
+            ("Cn_pbeta", dim.n.pbeta),
+            ("Cn_pp", dim.n.pp),
+            ("Cn_r", dim.n.r),
+            ("CY_0", dim.y0),
+            ("CY_beta", dim.y_beta),
+            ("CY_p", dim.y_p),
+            ("CY_r", dim.y_r),
+        ]);
+    }
+    for (name, x) in products {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid derivatives.{name} = {:?}: its dimensional derivative (times q-bar S b / I, or q-bar S / (m V)) overflows to {x:?}: expected a smaller magnitude",
+                raw_coefficient(&case.derivatives, name)
+            ));
+        }
+    }
+    // Eq. 9's denominator multiplies the roll frequency by L_pp: both must stay in range.
+    let omega = (f.alpha_s.sin() * dim.l.beta.abs()).sqrt();
+    let eq9 = [
+        ("Omega = sqrt(sin(alpha) |L_beta|)", omega),
+        ("Omega L_pp (Eq. 9)", omega * dim.l.pp),
+        ("Omega^2 L_pp", omega * omega * dim.l.pp),
+    ];
+    for (what, x) in eq9 {
+        if !x.is_finite() {
+            return err(format!(
+                "invalid case at alpha_deg = {alpha_deg:?}: {what} = {x:?} overflows (from derivatives.Cl_beta, derivatives.Cl_pp, {ROLL}): expected values whose product stays within f64 range"
+            ));
+        }
+    }
+    if dof == DofChoice::Three {
+        let bar = BarredDerivatives::from_dimensional(&dim, case);
+        // The inertia coupling of Eq. 15 mixes the roll and yaw rows; name both.
+        for (name, x) in [
+            ("Cl_beta with Cn_beta (Ixz coupling)", bar.l.beta),
+            ("Cl_p0 with Cn_p0 (Ixz coupling)", bar.l.p0),
+            ("Cl_pbeta with Cn_pbeta (Ixz coupling)", bar.l.pbeta),
+            ("Cl_pp with Cn_pp (Ixz coupling)", bar.l.pp),
+            ("Cl_r with Cn_r (Ixz coupling)", bar.l.r),
+            ("Cn_beta with Cl_beta (Ixz coupling)", bar.n.beta),
+            ("Cn_p0 with Cl_p0 (Ixz coupling)", bar.n.p0),
+            ("Cn_pbeta with Cl_pbeta (Ixz coupling)", bar.n.pbeta),
+            ("Cn_pp with Cl_pp (Ixz coupling)", bar.n.pp),
+            ("Cn_r with Cl_r (Ixz coupling)", bar.n.r),
+        ] {
+            if !x.is_finite() {
+                return err(format!(
+                    "invalid derivatives.{name} at alpha_deg = {alpha_deg:?}: the dimensional derivative is {x:?}: expected a product with q-bar S b / I and 1/(1 - Ixz^2/(Ixx Izz)) within f64 range"
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn raw_coefficient(d: &Derivatives, name: &str) -> f64 {
+    match name {
+        "Cl_0" => d.cl0,
+        "Cl_beta" => d.cl_beta,
+        "Cl_p0" => d.cl_p0,
+        "Cl_pbeta" => d.cl_pbeta,
+        "Cl_pp" => d.cl_pp,
+        "Cl_r" => d.cl_r,
+        "Cn_0" => d.cn0,
+        "Cn_beta" => d.cn_beta,
+        "Cn_p0" => d.cn_p0,
+        "Cn_pbeta" => d.cn_pbeta,
+        "Cn_pp" => d.cn_pp,
+        "Cn_r" => d.cn_r,
+        "CY_0" => d.cy0,
+        "CY_beta" => d.cy_beta,
+        "CY_p" => d.cy_p,
+        _ => d.cy_r,
     }
 }
 
@@ -311,7 +507,8 @@ fn derivatives(d: &RawDerivatives, dof: DofChoice) -> Result<Derivatives, CaseEr
     let cl_beta = required("Cl_beta", d.Cl_beta)?;
     if cl_beta >= 0.0 {
         return err(format!(
-            "invalid derivatives.Cl_beta = {cl_beta}: expected Cl_beta < 0 (a restoring rolling moment; without it there is no roll oscillation)"
+            "invalid derivatives.Cl_beta = {}: expected Cl_beta < 0 (a restoring rolling moment; without it there is no roll oscillation)",
+            num(cl_beta)
         ));
     }
     Ok(Derivatives {
@@ -389,18 +586,21 @@ fn alpha_range(field: &str, t: &toml::Table) -> Result<Vec<f64>, CaseError> {
     check_alpha(&format!("{field}.from"), from)?;
     check_alpha(&format!("{field}.to"), to)?;
     if step <= 0.0 {
-        return err(format!("invalid {field}.step = {step}: expected a step > 0 deg"));
+        return err(format!("invalid {field}.step = {}: expected a step > 0 deg", num(step)));
     }
     if to < from {
         return err(format!(
-            "invalid {field} = {{ from = {from}, to = {to} }}: the range is reversed or empty (expected to >= from)"
+            "invalid {field} = {{ from = {}, to = {} }}: the range is reversed or empty (expected to >= from)",
+            num(from),
+            num(to)
         ));
     }
     let intervals = (to - from) / step;
     if intervals + 1.0 > MAX_ALPHA_POINTS as f64 {
         return err(format!(
-            "invalid {field}.step = {step}: the range would give {:.0} angles of attack (at most {MAX_ALPHA_POINTS})",
-            intervals.floor() + 1.0
+            "invalid {field}.step = {}: the range would give {} angles of attack (at most {MAX_ALPHA_POINTS})",
+            num(step),
+            num(intervals.floor() + 1.0)
         ));
     }
     let n = (intervals + 1e-9).floor() as usize + 1;
@@ -415,7 +615,8 @@ pub fn check_alpha(field: &str, alpha_deg: f64) -> Result<f64, CaseError> {
         Ok(alpha_deg)
     } else {
         err(format!(
-            "invalid {field} = {alpha_deg}: expected an angle of attack in (0, 90) deg"
+            "invalid {field} = {}: expected an angle of attack in (0, 90) deg",
+            num(alpha_deg)
         ))
     }
 }
@@ -424,7 +625,7 @@ pub(crate) fn finite(field: &str, v: f64) -> Result<f64, CaseError> {
     if v.is_finite() {
         Ok(v)
     } else {
-        err(format!("invalid {field} = {v}: expected a finite number"))
+        err(format!("invalid {field} = {}: expected a finite number", num(v)))
     }
 }
 
@@ -432,7 +633,7 @@ pub(crate) fn positive(field: &str, v: Option<f64>) -> Result<f64, CaseError> {
     match v {
         None => err(format!("missing key {field}: expected a finite number > 0")),
         Some(x) if x.is_finite() && x > 0.0 => Ok(x),
-        Some(x) => err(format!("invalid {field} = {x}: expected a finite number > 0")),
+        Some(x) => err(format!("invalid {field} = {}: expected a finite number > 0", num(x))),
     }
 }
 

@@ -22,8 +22,10 @@ pub struct RawGeometry {
     inner_sweep_deg: Option<f64>,
     outer_sweep_deg: Option<f64>,
     break_span: Option<f64>,
-    leading_edge: Option<Vec<[f64; 2]>>,
-    trailing_edge: Option<Vec<[f64; 2]>>,
+    // Lists, not `[f64; 2]`: serde's fixed arrays ignore extra elements (issue 13:
+    // `[x, y, 3.0]` was accepted); `xy_points` checks the length and names the point.
+    leading_edge: Option<Vec<Vec<f64>>>,
+    trailing_edge: Option<Vec<Vec<f64>>>,
     incidence_deg: Option<f64>,
     moment_ref_x: Option<f64>,
     moment_ref_z: Option<f64>,
@@ -60,7 +62,7 @@ pub(crate) fn need(field: &str, v: Option<f64>, what: &str) -> Result<f64, Strin
     match v {
         None => Err(format!("missing key {field}: expected {what}")),
         Some(x) if x.is_finite() => Ok(x),
-        Some(x) => Err(format!("invalid {field} = {x}: expected {what}")),
+        Some(x) => Err(format!("invalid {field} = {}: expected {what}", crate::case::num(x))),
     }
 }
 
@@ -87,7 +89,10 @@ pub(crate) fn angle_deg(field: &str, v: f64) -> Result<f64, String> {
     if v.is_finite() && v.abs() < 90.0 {
         Ok(v)
     } else {
-        Err(format!("invalid {field} = {v}: expected an angle in (-90, 90) deg"))
+        Err(format!(
+            "invalid {field} = {}: expected an angle in (-90, 90) deg",
+            crate::case::num(v)
+        ))
     }
 }
 
@@ -223,12 +228,16 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
         _ => {
             let le = g
                 .leading_edge
-                .clone()
+                .as_deref()
                 .ok_or("missing key geometry.leading_edge: expected a list of [x, y] points from root to tip")?;
             let te = g
                 .trailing_edge
-                .clone()
+                .as_deref()
                 .ok_or("missing key geometry.trailing_edge: expected a list of [x, y] points from root to tip")?;
+            let (le, te) = (
+                xy_points("geometry.leading_edge", le)?,
+                xy_points("geometry.trailing_edge", te)?,
+            );
             Wing::polygon(le, te).map_err(e)?
         }
     };
@@ -310,4 +319,19 @@ pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
     };
 
     Ok((spec, wake))
+}
+
+/// `[[x, y], ...]` with exactly two numbers per point.
+fn xy_points(field: &str, points: &[Vec<f64>]) -> Result<Vec<[f64; 2]>, String> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| match p.as_slice() {
+            &[x, y] => Ok([x, y]),
+            other => Err(format!(
+                "invalid {field}[{i}]: {} element(s): expected a point [x, y] of exactly two numbers",
+                other.len()
+            )),
+        })
+        .collect()
 }

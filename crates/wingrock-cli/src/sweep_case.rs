@@ -75,6 +75,7 @@ struct RawSweep {
     speeds: Option<Vec<f64>>,
     loops_alpha_deg: Option<toml::Value>,
     configuration: Option<Vec<toml::Table>>,
+    max_memory_mib: Option<i64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -219,7 +220,12 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
     };
     let theta = optional_finite("flight.theta_deg", flight.theta_deg).map_err(|e| e.0)?;
     let gravity = match optional_finite("flight.gravity", flight.gravity).map_err(|e| e.0)? {
-        Some(g) if g < 0.0 => return Err(format!("invalid flight.gravity = {g}: expected a number >= 0")),
+        Some(g) if g < 0.0 => {
+            return Err(format!(
+                "invalid flight.gravity = {}: expected a number >= 0",
+                crate::case::num(g)
+            ));
+        }
         Some(g) => g,
         None => match units {
             Units::US => G_US,
@@ -250,6 +256,16 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
     };
     let mut speeds = vec![speed];
     let sweep = raw.sweep.as_ref();
+    let max_model_memory = match sweep.and_then(|s| s.max_memory_mib) {
+        None => wingrock_sweep::spec::DEFAULT_MAX_MODEL_MEMORY,
+        // 1 MiB to 1 TiB: a budget, not an allocation.
+        Some(m) if (1..=1 << 20).contains(&m) => (m as u64) << 20,
+        Some(m) => {
+            return Err(format!(
+                "invalid sweep.max_memory_mib = {m}: expected a memory budget of 1 to 1048576 MiB"
+            ));
+        }
+    };
     if let Some(list) = sweep.and_then(|s| s.speeds.as_ref()) {
         if list.is_empty() || list.len() > MAX_SPEEDS {
             return Err(format!(
@@ -327,6 +343,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
         }
     };
     let experiment = raw.experiment.as_ref().map(experiment).transpose()?;
+    check_table_scales(&configurations, &flights, &alphas_rad, dof)?;
 
     let spec = SweepSpec {
         configurations,
@@ -342,6 +359,7 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
                 ..Default::default()
             },
             details,
+            max_model_memory,
             ..Default::default()
         },
     };
@@ -513,6 +531,81 @@ const THREE_DOF: [&str; 9] = [
 /// `[derivatives]` as a table against α: with `alpha_deg` (a strictly increasing list) every key
 /// is a number (the same at every α) or a list with one value per α; without it every key is a
 /// number and the set holds at every swept α.
+/// The derived-quantity overflow check of `predict` cases ([`crate::case::check_derived`]) for
+/// every derivative-table row, configuration and flight, so that an overflow names the user's
+/// keys when the case is read instead of surfacing as an infinite Omega^2 at one point. For a
+/// `[geometry]` configuration the derivatives are not known before the model is built: its
+/// dynamic-pressure and inertia scales are checked (with the geometry's S and b) at every swept α.
+fn check_table_scales(
+    configurations: &[Configuration],
+    flights: &[FlightPoint],
+    alphas: &[f64],
+    dof: Dof,
+) -> Result<(), String> {
+    let choice = match dof {
+        Dof::One => crate::case::DofChoice::One,
+        Dof::Three => crate::case::DofChoice::Three,
+    };
+    for c in configurations {
+        let (table, span, area) = match &c.aero {
+            AeroSource::Polynomial { table, span, area } => (table, span, area),
+            AeroSource::VortexLattice { geometry, .. } | AeroSource::PotentialLattice { geometry, .. } => {
+                let reference = geometry.reference();
+                for f in flights {
+                    for &alpha in alphas {
+                        let case = wingrock_dynamics::Case {
+                            flight: f.at(alpha),
+                            mass: c.mass,
+                            reference: wingrock_dynamics::ReferenceGeometry {
+                                area: reference.area,
+                                span: reference.span,
+                            },
+                            derivatives: wingrock_dynamics::Derivatives::default(),
+                        };
+                        crate::case::check_derived(&case, choice, alpha.to_degrees()).map_err(|e| e.0)?;
+                    }
+                }
+                continue;
+            }
+            AeroSource::Model(_) => continue,
+        };
+        let col = |v: &Option<Vec<f64>>, i: usize| v.as_ref().map_or(0.0, |v| v[i]);
+        for (i, &alpha) in table.alpha.iter().enumerate() {
+            let derivatives = wingrock_dynamics::Derivatives {
+                cl0: col(&table.cl0, i),
+                cl_beta: col(&table.cl_beta, i),
+                cl_p0: col(&table.cl_p0, i),
+                cl_pbeta: col(&table.cl_pbeta, i),
+                cl_pp: col(&table.cl_pp, i),
+                cl_r: col(&table.cl_r, i),
+                cn0: col(&table.cn0, i),
+                cn_beta: col(&table.cn_beta, i),
+                cn_p0: col(&table.cn_p0, i),
+                cn_pbeta: col(&table.cn_pbeta, i),
+                cn_pp: col(&table.cn_pp, i),
+                cn_r: col(&table.cn_r, i),
+                cy0: col(&table.cy0, i),
+                cy_beta: col(&table.cy_beta, i),
+                cy_p: col(&table.cy_p, i),
+                cy_r: col(&table.cy_r, i),
+            };
+            for f in flights {
+                let case = wingrock_dynamics::Case {
+                    flight: f.at(alpha),
+                    mass: c.mass,
+                    reference: wingrock_dynamics::ReferenceGeometry {
+                        area: *area,
+                        span: *span,
+                    },
+                    derivatives,
+                };
+                crate::case::check_derived(&case, choice, alpha.to_degrees()).map_err(|e| e.0)?;
+            }
+        }
+    }
+    Ok(())
+}
+
 fn derivative_table(d: &toml::Table, dof: Dof, alphas_deg: &[f64]) -> Result<DerivativeTable, String> {
     for key in d.keys() {
         if key != "alpha_deg" && !DERIVATIVE_KEYS.contains(&key.as_str()) {
