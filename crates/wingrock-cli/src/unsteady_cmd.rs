@@ -427,9 +427,10 @@ fn summary(s: &Setup, out: &RunOutcome) -> String {
         s.name, out.motion, s.alpha_deg
     );
     t += &format!(
-        "lattice {} x {} rings, time step {} c_r/V, wake {} c_r ({} rings at most), leading-edge separation {}, {} steps\n",
+        "lattice {} chordwise x {} spanwise rings ({} per semispan), time step {} c_r/V, wake {} c_r ({} rings at most), leading-edge separation {}, {} steps\n",
         nr,
         nc,
+        nc / 2,
         o.time_step,
         o.wake_length,
         out.stats.wake_rings,

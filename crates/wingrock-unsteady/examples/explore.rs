@@ -1,3 +1,7 @@
+//! Exploration tool for the unsteady lattice (steady limit, separated impulsive starts, free roll,
+//! forced-roll stiffness and damping, first-step circulations), driven by environment variables:
+//! `ALPHA=20 DT=0.03125 cargo run --release -p wingrock-unsteady --example explore -- forced`
+//! gives the forced-roll damping of docs/unsteady.md at the finest time step (about 7 minutes).
 use std::time::Instant;
 use wingrock_aero::{AeroModel, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing};
 use wingrock_unsteady::*;

@@ -156,11 +156,18 @@ fn main() -> R<()> {
                 let out = UnsteadyLattice::new(&g, &spec, a, o)?.run(&Motion::Impulsive { beta: 0.0 }, 8.0, None)?;
                 Ok(out.history.coefficients.last().map_or(f64::NAN, |c| c.CL))
             };
-            let (sep, att) = (run(true)?, run(false)?);
-            worst[ai] = worst[ai].max((sep - cl).abs());
-            let _ = writeln!(md, "| {ar} | {alpha:.2} | {cl:.3} | {sep:.3} | {att:.3} | {:+.3} |", sep - cl);
+            let att = run(false)?;
             meas.push((alpha, cl));
-            calc.push((alpha, sep));
+            match run(true) {
+                Ok(sep) => {
+                    worst[ai] = worst[ai].max((sep - cl).abs());
+                    let _ = writeln!(md, "| {ar} | {alpha:.2} | {cl:.3} | {sep:.3} | {att:.3} | {:+.3} |", sep - cl);
+                    calc.push((alpha, sep));
+                }
+                Err(e) => {
+                    let _ = writeln!(md, "| {ar} | {alpha:.2} | {cl:.3} | stopped: {e} | {att:.3} | — |");
+                }
+            }
         }
         cl_fig.push((format!("A = {ar} measured"), meas, true));
         cl_fig.push((format!("A = {ar} UVLM separated"), calc, false));

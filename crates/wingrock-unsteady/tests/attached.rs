@@ -115,12 +115,11 @@ fn slow_forced_roll_gives_the_quasi_steady_roll_damping() {
     let out = lattice.run(&motion, hold + 2.0 * period, None).unwrap();
     let h = &out.history;
     // first harmonic of the second cycle: C_l ~ a phi + b p, p' = A w cos
-    let (mut sin_sum, mut cos_sum, mut n) = (0.0, 0.0, 0usize);
+    let (mut cos_sum, mut n) = (0.0, 0usize);
     for i in 0..h.time.len() {
         let tau = h.time[i] - hold - period;
         if (0.0..period).contains(&tau) {
             let th = omega * tau;
-            sin_sum += h.coefficients[i].Cl * th.sin();
             cos_sum += h.coefficients[i].Cl * th.cos();
             n += 1;
         }
