@@ -117,7 +117,6 @@ enum Command {
         #[arg(long)]
         strict: bool,
     },
-    /// Run every fixture comparison and print the table of docs/validation.md.
     /// Body-axis coefficients at one state (alpha, beta, pbar, rbar) from the vortex-lattice model.
     Aero {
         // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
@@ -160,6 +159,7 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Run every fixture comparison and print the table of docs/validation.md (or write or check it).
     Validate {
         /// Regenerate this file (docs/validation.md): the table, then docs/validation/*.md verbatim.
         #[arg(long, conflicts_with = "check")]
@@ -232,11 +232,20 @@ fn main() -> ExitCode {
             }
             // clap's messages carry usage lines; keep the first, which names the problem.
             let text = e.to_string();
-            let first = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("invalid arguments");
-            let _ = writeln!(std::io::stderr(), "{}", first.trim());
+            // a line ending in ':' introduces what follows ("required arguments were not
+            // provided:" then "<CASE>"): join it with the next lines up to the usage
+            let mut lines = text.lines().map(str::trim).filter(|l| !l.is_empty());
+            let mut first = lines.next().unwrap_or("invalid arguments").to_string();
+            while first.ends_with(':') {
+                match lines.next() {
+                    Some(next) if !next.starts_with("Usage:") => {
+                        first.push(' ');
+                        first.push_str(next);
+                    }
+                    _ => break,
+                }
+            }
+            let _ = writeln!(std::io::stderr(), "{first}");
             return ExitCode::from(2);
         }
     };

@@ -8,5 +8,6 @@ mod reliability;
 mod simulate;
 mod support;
 mod sweep;
+mod help;
 mod sweep_bad_input;
 mod unsteady;
