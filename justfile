@@ -6,7 +6,7 @@ build:
 
 # The README's test command.
 test:
-    cargo test --locked
+    cargo test --release --locked
 
 # Criterion benchmarks of the iteration core (not run in CI).
 bench:
@@ -22,8 +22,8 @@ doc:
     cargo doc --workspace --no-deps
 
 # The README's main job.
-predict:
-    cargo run --release -p wingrock-cli -- predict fixtures/delta80_derivatives.toml
+main:
+    cargo run --release -p wingrock-cli -- sweep fixtures/delta80_table_sweep.toml --out out/table
 
 # Everything CI runs.
 ci:

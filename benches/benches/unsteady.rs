@@ -29,8 +29,13 @@ fn developed(rows: usize) -> (UnsteadyLattice, wingrock_unsteady::March, Motion)
         max_wake_rings: 1_000_000,
         ..UnsteadyOptions::default()
     };
-    let lattice = UnsteadyLattice::new(&delta80(), &LatticeSpec::new(8, 8, Spacing::Uniform), 20f64.to_radians(), options)
-        .expect("valid lattice");
+    let lattice = UnsteadyLattice::new(
+        &delta80(),
+        &LatticeSpec::new(8, 8, Spacing::Uniform),
+        20f64.to_radians(),
+        options,
+    )
+    .expect("valid lattice");
     let motion = Motion::Impulsive { beta: 0.0 };
     let mut march = lattice.begin(&motion).expect("prescribed motion");
     for _ in 0..rows {

@@ -122,7 +122,9 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
     }
     if let Some(u) = &raw.units {
         if u != "US" && u != "SI" {
-            return Err(format!("invalid units = \"{u}\": expected \"US\" or \"SI\" (any consistent set)"));
+            return Err(format!(
+                "invalid units = \"{u}\": expected \"US\" or \"SI\" (any consistent set)"
+            ));
         }
     }
     let g = raw
@@ -138,7 +140,9 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
     if let Some(f) = &flight {
         for (k, v) in [("mach", f.mach), ("theta_deg", f.theta_deg), ("gravity", f.gravity)] {
             if v.is_some() {
-                notes.push(format!("note: flight.{k} is not used by `wingrock unsteady` (incompressible, sting-mounted)"));
+                notes.push(format!(
+                    "note: flight.{k} is not used by `wingrock unsteady` (incompressible, sting-mounted)"
+                ));
             }
         }
     }
@@ -156,12 +160,19 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
         },
     };
     if !(alpha_deg.is_finite() && alpha_deg > -89.0 && alpha_deg < 89.0) {
-        return Err(format!("invalid alpha_deg = {alpha_deg}: expected an angle in deg within (-89, 89)"));
+        return Err(format!(
+            "invalid alpha_deg = {alpha_deg}: expected an angle in deg within (-89, 89)"
+        ));
     }
     let u = raw.unsteady.unwrap_or_default();
-    let motion_name = motion_flag.map(str::to_string).or(u.motion.clone()).unwrap_or_else(|| "impulsive".into());
+    let motion_name = motion_flag
+        .map(str::to_string)
+        .or(u.motion.clone())
+        .unwrap_or_else(|| "impulsive".into());
     let mut options = UnsteadyOptions {
-        leading_edge_separation: u.leading_edge_separation.unwrap_or_else(|| separation_default(&geometry)),
+        leading_edge_separation: u
+            .leading_edge_separation
+            .unwrap_or_else(|| separation_default(&geometry)),
         ..UnsteadyOptions::default()
     };
     if let Some(x) = opt_finite("unsteady.time_step", u.time_step)? {
@@ -188,7 +199,11 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
     options.far_wake = match u.far_wake.as_deref() {
         None | Some("semi-infinite") => FarWake::SemiInfinite,
         Some("truncate") => FarWake::Truncate,
-        Some(o) => return Err(format!("invalid unsteady.far_wake = \"{o}\": expected \"semi-infinite\" or \"truncate\"")),
+        Some(o) => {
+            return Err(format!(
+                "invalid unsteady.far_wake = \"{o}\": expected \"semi-infinite\" or \"truncate\""
+            ));
+        }
     };
     options.kutta = match u.kutta.as_deref() {
         None | Some("explicit") => Kutta::Explicit,
@@ -207,9 +222,15 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
     let speed = flight.as_ref().and_then(|f| f.speed);
     let density = flight.as_ref().and_then(|f| f.density);
     let time_unit_s = match speed {
-        Some(v) => Some(c_r / need("flight.speed", Some(v), "a speed > 0").and_then(|v| {
-            if v > 0.0 { Ok(v) } else { Err(format!("invalid flight.speed = {v}: expected a speed > 0")) }
-        })?),
+        Some(v) => Some(
+            c_r / need("flight.speed", Some(v), "a speed > 0").and_then(|v| {
+                if v > 0.0 {
+                    Ok(v)
+                } else {
+                    Err(format!("invalid flight.speed = {v}: expected a speed > 0"))
+                }
+            })?,
+        ),
         None => None,
     };
     let deg = |field: &str, v: Option<f64>, default: f64| -> Result<f64, String> {
@@ -227,10 +248,14 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
             let k = opt_finite("unsteady.reduced_frequency", u.reduced_frequency)?.unwrap_or(0.1);
             let cycles = opt_finite("unsteady.cycles", u.cycles)?.unwrap_or(3.0);
             if !(cycles > 0.0 && cycles <= 1000.0) {
-                return Err(format!("invalid unsteady.cycles = {cycles}: expected a number of cycles in (0, 1000]"));
+                return Err(format!(
+                    "invalid unsteady.cycles = {cycles}: expected a number of cycles in (0, 1000]"
+                ));
             }
             if !(k > 0.0) {
-                return Err(format!("invalid unsteady.reduced_frequency = {k}: expected k = Omega b / 2V > 0"));
+                return Err(format!(
+                    "invalid unsteady.reduced_frequency = {k}: expected k = Omega b / 2V > 0"
+                ));
             }
             let f = ForcedRoll {
                 phi0: deg("unsteady.phi0_deg", u.phi0_deg, 0.0)?,
@@ -370,7 +395,9 @@ pub fn unsteady(
     }
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(1000);
-        if let Ok(style) = indicatif::ProgressStyle::with_template("{spinner} unsteady [{bar:40}] t V/c_r {msg} ({eta})") {
+        if let Ok(style) =
+            indicatif::ProgressStyle::with_template("{spinner} unsteady [{bar:40}] t V/c_r {msg} ({eta})")
+        {
             b.set_style(style);
         }
         b
@@ -414,7 +441,11 @@ fn read_case(path: &Path) -> Result<String, String> {
         .read_to_end(&mut buf)
         .map_err(|e| format!("cannot read case file {}: {e}", path.display()))?;
     if buf.len() as u64 > MAX_CASE_BYTES {
-        return Err(format!("{}: case file larger than {} bytes: expected a TOML case", path.display(), MAX_CASE_BYTES));
+        return Err(format!(
+            "{}: case file larger than {} bytes: expected a TOML case",
+            path.display(),
+            MAX_CASE_BYTES
+        ));
     }
     String::from_utf8(buf).map_err(|_| format!("{}: not UTF-8 text: expected a TOML case", path.display()))
 }
@@ -446,13 +477,18 @@ fn summary(s: &Setup, out: &RunOutcome) -> String {
     };
     t += &format!("status: {status}\n");
     if let Some(c) = out.cycle {
-        let label = if out.status == RunStatus::LimitCycle { "limit cycle" } else { "last cycle" };
+        let label = if out.status == RunStatus::LimitCycle {
+            "limit cycle"
+        } else {
+            "last cycle"
+        };
         t += &format!(
             "{label}: amplitude {:.3} deg about {:.3} deg, period {:.3} c_r/V{}, after {} cycles (amplitude change {:+.2e} per cycle)\n",
             c.amplitude.to_degrees(),
             c.mean.to_degrees(),
             c.period,
-            s.time_unit_s.map_or(String::new(), |u| format!(" = {:.4} s", c.period * u)),
+            s.time_unit_s
+                .map_or(String::new(), |u| format!(" = {:.4} s", c.period * u)),
             c.cycles,
             c.amplitude_change
         );
@@ -498,7 +534,10 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
     }
     write("history.csv", &csv)?;
     let r = record(s, out);
-    write("result.json", &(serde_json::to_string_pretty(&r).map_err(|e| format!("json: {e}"))? + "\n"))?;
+    write(
+        "result.json",
+        &(serde_json::to_string_pretty(&r).map_err(|e| format!("json: {e}"))? + "\n"),
+    )?;
     write(
         "wake.json",
         &(serde_json::to_string(&out.wake).map_err(|e| format!("json: {e}"))? + "\n"),
@@ -515,10 +554,19 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
             headroom: 0.15,
         },
         &[
-            Curve::new("phi, deg", h.time.iter().zip(&h.phi).map(|(&t, &p)| (t, p.to_degrees())), Stroke::Solid, 0),
+            Curve::new(
+                "phi, deg",
+                h.time.iter().zip(&h.phi).map(|(&t, &p)| (t, p.to_degrees())),
+                Stroke::Solid,
+                0,
+            ),
             Curve::new(
                 "100 C_l",
-                h.time.iter().zip(&h.coefficients).skip(1).map(|(&t, c)| (t, 100.0 * c.Cl)),
+                h.time
+                    .iter()
+                    .zip(&h.coefficients)
+                    .skip(1)
+                    .map(|(&t, c)| (t, 100.0 * c.Cl)),
                 Stroke::Dashed,
                 1,
             ),
@@ -537,7 +585,11 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
         },
         &[Curve::new(
             "C_l",
-            h.phi.iter().zip(&h.coefficients).skip(1).map(|(&p, c)| (p.to_degrees(), c.Cl)),
+            h.phi
+                .iter()
+                .zip(&h.coefficients)
+                .skip(1)
+                .map(|(&p, c)| (p.to_degrees(), c.Cl)),
             Stroke::Solid,
             0,
         )],
@@ -545,7 +597,14 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
     write("loop.svg", &roll_loop)?;
     // wake snapshots: top view (x, y) and rear view (y, z), one marker per node
     for (name, title, xl, yl, ix, iy) in [
-        ("wake_top.svg", "Wake, top view", "y / c_r", "x / c_r (aft)", 1usize, 0usize),
+        (
+            "wake_top.svg",
+            "Wake, top view",
+            "y / c_r",
+            "x / c_r (aft)",
+            1usize,
+            0usize,
+        ),
         ("wake_rear.svg", "Wake, rear view", "y / c_r", "z / c_r (up)", 1, 2),
     ] {
         let mut curves = Vec::new();
@@ -609,7 +668,10 @@ Ixx = 2.7e-4
             ("[unsteady]\nmotion = \"spin\"\n", "motion"),
             ("[unsteady]\nkutta = \"maybe\"\n", "unsteady.kutta"),
             ("[unsteady]\nbogus = 1.0\n", "bogus"),
-            ("[unsteady]\nreduced_frequency = -0.1\nmotion = \"forced-roll\"\n", "reduced_frequency"),
+            (
+                "[unsteady]\nreduced_frequency = -0.1\nmotion = \"forced-roll\"\n",
+                "reduced_frequency",
+            ),
         ] {
             let e = parse(&format!("{CASE}{extra}"), None, None).err().unwrap();
             assert!(e.contains(key), "{e} should name {key}");

@@ -5,17 +5,32 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 8] = ["", "predict", "simulate", "derivatives", "sweep", "aero", "unsteady", "validate"];
+const COMMANDS: [&str; 8] = [
+    "",
+    "predict",
+    "simulate",
+    "derivatives",
+    "sweep",
+    "aero",
+    "unsteady",
+    "validate",
+];
 
 fn snapshot(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/snapshots").join(format!("help_{name}.txt"))
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/snapshots")
+        .join(format!("help_{name}.txt"))
 }
 
 #[test]
 fn help_texts_match_their_snapshots() {
     let bless = std::env::var_os("WINGROCK_BLESS").is_some();
     for cmd in COMMANDS {
-        let args: Vec<&str> = if cmd.is_empty() { vec!["--help"] } else { vec![cmd, "--help"] };
+        let args: Vec<&str> = if cmd.is_empty() {
+            vec!["--help"]
+        } else {
+            vec![cmd, "--help"]
+        };
         let o = run(&args);
         assert!(o.status.success(), "wingrock {cmd} --help failed");
         let text = String::from_utf8(o.stdout).expect("UTF-8 help");
@@ -26,7 +41,10 @@ fn help_texts_match_their_snapshots() {
             continue;
         }
         let want = std::fs::read_to_string(&path).unwrap_or_else(|_| panic!("missing snapshot {}", path.display()));
-        assert_eq!(text, want, "help of `wingrock {cmd}` changed; rerun with WINGROCK_BLESS=1 if intended");
+        assert_eq!(
+            text, want,
+            "help of `wingrock {cmd}` changed; rerun with WINGROCK_BLESS=1 if intended"
+        );
     }
 }
 
@@ -41,7 +59,10 @@ fn every_command_and_flag_has_help() {
             if t.starts_with("--") || (t.starts_with('-') && t.len() > 1) {
                 // "  --flag <X>  help": a flag line must carry text after the flag itself
                 let parts: Vec<&str> = t.split("  ").filter(|p| !p.trim().is_empty()).collect();
-                assert!(parts.len() >= 2 || text.contains(&format!("{t}\n          ")), "`wingrock {cmd}`: no help for {t}");
+                assert!(
+                    parts.len() >= 2 || text.contains(&format!("{t}\n          ")),
+                    "`wingrock {cmd}`: no help for {t}"
+                );
             }
         }
     }

@@ -3,11 +3,11 @@
 mod aero;
 mod bad_input;
 mod derivatives;
+mod help;
 mod predict;
 mod reliability;
 mod simulate;
 mod support;
 mod sweep;
-mod help;
 mod sweep_bad_input;
 mod unsteady;

@@ -46,7 +46,12 @@ fn forced_roll_runs_its_cycles() {
     let path = temp_case("unsteady_forced", SMALL);
     let v = run_json(&["unsteady", path.to_str().unwrap(), "--motion", "forced-roll", "--json"]);
     assert_eq!(v["status"], "completed");
-    let phi: Vec<f64> = v["phi_deg"].as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect();
+    let phi: Vec<f64> = v["phi_deg"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
     // the default amplitude is 10 deg: the prescribed motion reaches it to within the sampling
     let max = phi.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     assert!((max - 10.0).abs() < 0.05, "max phi {max}");
@@ -58,7 +63,10 @@ fn free_roll_reports_a_verdict_and_period_keys() {
     let path = temp_case("unsteady_free", &text);
     let v = run_json(&["unsteady", path.to_str().unwrap(), "--motion", "free-roll", "--json"]);
     let status = v["status"].as_str().unwrap();
-    assert!(["limit_cycle", "decays", "diverges", "unsettled"].contains(&status), "{status}");
+    assert!(
+        ["limit_cycle", "decays", "diverges", "unsettled"].contains(&status),
+        "{status}"
+    );
     for key in ["amplitude_deg", "period", "period_s"] {
         assert!(v.get(key).is_some(), "{key}");
     }
@@ -70,7 +78,15 @@ fn out_dir_gets_history_and_plots() {
     let dir = std::env::temp_dir().join(format!("wingrock_unsteady_out_{}", std::process::id()));
     let o = run(&["unsteady", path.to_str().unwrap(), "--out", dir.to_str().unwrap()]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for f in ["history.csv", "result.json", "wake.json", "history.svg", "loop.svg", "wake_top.svg", "wake_rear.svg"] {
+    for f in [
+        "history.csv",
+        "result.json",
+        "wake.json",
+        "history.svg",
+        "loop.svg",
+        "wake_top.svg",
+        "wake_rear.svg",
+    ] {
         assert!(dir.join(f).exists(), "{f}");
     }
     let csv = std::fs::read_to_string(dir.join("history.csv")).unwrap();
@@ -102,7 +118,14 @@ fn bad_input_is_one_line_naming_the_key() {
 fn the_fixtures_parse() {
     for f in ["delta80_unsteady.toml", "delta76_unsteady.toml"] {
         // a zero-length run is refused with the duration named, after the whole case parsed
-        let o = run(&["unsteady", fixture(f).to_str().unwrap(), "--motion", "impulsive", "--alpha-deg", "100"]);
+        let o = run(&[
+            "unsteady",
+            fixture(f).to_str().unwrap(),
+            "--motion",
+            "impulsive",
+            "--alpha-deg",
+            "100",
+        ]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains("alpha_deg"), "{f}: {err}");
     }

@@ -3,14 +3,26 @@
 //! `ALPHA=20 DT=0.03125 cargo run --release -p wingrock-unsteady --example explore -- forced`
 //! gives the forced-roll damping of docs/unsteady.md at the finest time step (about 7 minutes).
 use std::time::Instant;
-use wingrock_aero::{AeroModel, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing};
+use wingrock_aero::{
+    AeroModel, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions, Spacing, Wing,
+};
 use wingrock_unsteady::*;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
     let which = args.get(1).map(|s| s.as_str()).unwrap_or("steady");
-    let delta = Geometry::new(Wing::delta(80f64.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
-    let rect = Geometry::new(Wing::trapezoid_from_aspect_ratio(4.0, 1.0, 1.0, 0.0)?, None, MomentReference::new(0.25, 0.0, 0.0)?, ReferenceOverrides::default())?;
+    let delta = Geometry::new(
+        Wing::delta(80f64.to_radians(), 1.0)?,
+        None,
+        MomentReference::new(0.6, 0.0, 0.0)?,
+        ReferenceOverrides::default(),
+    )?;
+    let rect = Geometry::new(
+        Wing::trapezoid_from_aspect_ratio(4.0, 1.0, 1.0, 0.0)?,
+        None,
+        MomentReference::new(0.25, 0.0, 0.0)?,
+        ReferenceOverrides::default(),
+    )?;
     match which {
         "steady" => {
             for (name, g) in [("delta80", &delta), ("rect4", &rect)] {
@@ -20,18 +32,42 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let s = steady_solve(&rl, a, 0.0, [1.0, 0.0, 0.0])?;
                 let m = AeroModel::new(g.clone(), &spec, &SolverOptions::default())?;
                 let d = m.derivatives(a, 0.0)?;
-                println!("{name}: ring steady CL {:.6} Cl_alpha*a {:.6}", s.coefficients.CL, d.body.lift_alpha * a);
+                println!(
+                    "{name}: ring steady CL {:.6} Cl_alpha*a {:.6}",
+                    s.coefficients.CL,
+                    d.body.lift_alpha * a
+                );
                 let fw = std::env::var("FREE").map(|v| v != "0").unwrap_or(true);
                 let cf: f64 = std::env::var("CF").ok().and_then(|v| v.parse().ok()).unwrap_or(0.25);
-                let opts = UnsteadyOptions { leading_edge_separation: false, time_step: 0.125, wake_length: 8.0, free_wake: fw, core_fraction: cf, ..Default::default() };
+                let opts = UnsteadyOptions {
+                    leading_edge_separation: false,
+                    time_step: 0.125,
+                    wake_length: 8.0,
+                    free_wake: fw,
+                    core_fraction: cf,
+                    ..Default::default()
+                };
                 let ul = UnsteadyLattice::new(g, &spec, a, opts)?;
                 let t0 = Instant::now();
                 let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 30.0, None)?;
                 let c = out.history.coefficients.last().unwrap();
                 let sv = steady_solve(&rl, a, 0.0, [a.cos(), 0.0, a.sin()])?;
-                println!("  unsteady CL(30) {:.6}  steady(wake along V) {:.6} ratio {:.5}  {:?} steps {}", c.CL, sv.coefficients.CL, c.CL / sv.coefficients.CL, t0.elapsed(), out.stats.steps);
+                println!(
+                    "  unsteady CL(30) {:.6}  steady(wake along V) {:.6} ratio {:.5}  {:?} steps {}",
+                    c.CL,
+                    sv.coefficients.CL,
+                    c.CL / sv.coefficients.CL,
+                    t0.elapsed(),
+                    out.stats.steps
+                );
                 for k in [1usize, 2, 4, 8, 16, 40, 80, 160, 240] {
-                    if k < out.history.time.len() { print!(" t={:.2}:{:.4}", out.history.time[k], out.history.coefficients[k].CL / sv.coefficients.CL); }
+                    if k < out.history.time.len() {
+                        print!(
+                            " t={:.2}:{:.4}",
+                            out.history.time[k],
+                            out.history.coefficients[k].CL / sv.coefficients.CL
+                        );
+                    }
                 }
                 println!();
             }
@@ -40,14 +76,25 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
             for adeg in [10.0f64, 20.0, 30.0] {
                 let a = adeg.to_radians();
-                let opts = UnsteadyOptions { time_step: 0.0625, wake_length: 3.0, ..Default::default() };
+                let opts = UnsteadyOptions {
+                    time_step: 0.0625,
+                    wake_length: 3.0,
+                    ..Default::default()
+                };
                 let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
                 let t0 = Instant::now();
                 let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 8.0, None);
                 match out {
                     Ok(out) => {
                         let c = out.history.coefficients.last().unwrap();
-                        println!("alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}", c.CL, c.CN, c.Cl, out.stats.wake_rings, t0.elapsed());
+                        println!(
+                            "alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}",
+                            c.CL,
+                            c.CN,
+                            c.Cl,
+                            out.stats.wake_rings,
+                            t0.elapsed()
+                        );
                     }
                     Err(e) => println!("alpha {adeg}: {e}"),
                 }
@@ -59,7 +106,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let a = 20f64.to_radians();
             let dt: f64 = std::env::var("DT").ok().and_then(|v| v.parse().ok()).unwrap_or(0.0625);
             let cf: f64 = std::env::var("CF").ok().and_then(|v| v.parse().ok()).unwrap_or(0.25);
-            let opts = UnsteadyOptions { time_step: dt, wake_length: 3.0, core_fraction: cf, ..Default::default() };
+            let opts = UnsteadyOptions {
+                time_step: dt,
+                wake_length: 3.0,
+                core_fraction: cf,
+                ..Default::default()
+            };
             let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
             let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 6.0, None)?;
             let c = out.history.coefficients.last().unwrap();
@@ -70,10 +122,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let n = env("N", 8.0) as usize;
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(Wing::delta(sweep.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let g = Geometry::new(
+                Wing::delta(sweep.to_radians(), 1.0)?,
+                None,
+                MomentReference::new(0.6, 0.0, 0.0)?,
+                ReferenceOverrides::default(),
+            )?;
             let spec = LatticeSpec::new(n, n, Spacing::Uniform);
             let a = env("ALPHA", 30.0).to_radians();
-            let opts = UnsteadyOptions { time_step: env("DT", 0.125), wake_length: env("WL", 2.0), core_fraction: env("CF", 0.5), leading_edge_separation: env("LE", 1.0) > 0.5, ..Default::default() };
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.125),
+                wake_length: env("WL", 2.0),
+                core_fraction: env("CF", 0.5),
+                leading_edge_separation: env("LE", 1.0) > 0.5,
+                ..Default::default()
+            };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
             let (s_ref, b_ref, _) = ul.lattice().reference();
             let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
@@ -84,18 +147,46 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let out = ul.run(&Motion::FreeRoll(fr), 0.0, None)?;
             let h = &out.history;
             let k = h.time.len();
-            for i in (0..k).step_by((k / 60).max(1)) { print!("{:.0}:{:.1} ", h.time[i], h.phi[i].to_degrees()); }
+            for i in (0..k).step_by((k / 60).max(1)) {
+                print!("{:.0}:{:.1} ", h.time[i], h.phi[i].to_degrees());
+            }
             println!();
-            println!("C1 {:.4} status {:?} cycle {:?} steps {} {:?} subit max {} mean {:.2}", inertia.c1, out.status, out.cycle.map(|c| (c.amplitude.to_degrees(), c.period, c.cycles, c.amplitude_change)), out.stats.steps, t0.elapsed(), out.stats.max_sub_iterations, out.stats.mean_sub_iterations);
+            println!(
+                "C1 {:.4} status {:?} cycle {:?} steps {} {:?} subit max {} mean {:.2}",
+                inertia.c1,
+                out.status,
+                out.cycle
+                    .map(|c| (c.amplitude.to_degrees(), c.period, c.cycles, c.amplitude_change)),
+                out.stats.steps,
+                t0.elapsed(),
+                out.stats.max_sub_iterations,
+                out.stats.mean_sub_iterations
+            );
         }
         "forced" => {
             let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let n = env("N", 8.0) as usize;
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(Wing::delta(sweep.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let g = Geometry::new(
+                Wing::delta(sweep.to_radians(), 1.0)?,
+                None,
+                MomentReference::new(0.6, 0.0, 0.0)?,
+                ReferenceOverrides::default(),
+            )?;
             let spec = LatticeSpec::new(n, n, Spacing::Uniform);
             let a = env("ALPHA", 20.0).to_radians();
-            let opts = UnsteadyOptions { time_step: env("DT", 0.125), wake_length: env("WL", 2.0), core_fraction: env("CF", 0.5), leading_edge_separation: env("LE", 1.0) > 0.5, kutta: match env("KUTTA", 0.0) as i32 { 1 => Kutta::Implicit, 2 => Kutta::ImplicitTrailingEdge, _ => Kutta::Explicit }, ..Default::default() };
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.125),
+                wake_length: env("WL", 2.0),
+                core_fraction: env("CF", 0.5),
+                leading_edge_separation: env("LE", 1.0) > 0.5,
+                kutta: match env("KUTTA", 0.0) as i32 {
+                    1 => Kutta::Implicit,
+                    2 => Kutta::ImplicitTrailingEdge,
+                    _ => Kutta::Explicit,
+                },
+                ..Default::default()
+            };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
             let (_, b_ref, _) = ul.lattice().reference();
             let k = env("K", 0.025);
@@ -104,32 +195,71 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let period = 2.0 * std::f64::consts::PI / omega;
             let hold = 5.0;
             let t0 = Instant::now();
-            let out = ul.run(&Motion::ForcedRoll(ForcedRoll { phi0: 0.0, amplitude: amp, reduced_frequency: k, hold }), hold + 3.0 * period, None)?;
+            let out = ul.run(
+                &Motion::ForcedRoll(ForcedRoll {
+                    phi0: 0.0,
+                    amplitude: amp,
+                    reduced_frequency: k,
+                    hold,
+                }),
+                hold + 3.0 * period,
+                None,
+            )?;
             let h = &out.history;
             for cyc in 0..3 {
                 let (mut ss, mut cs, mut nn) = (0.0, 0.0, 0usize);
                 for i in 0..h.time.len() {
                     let tau = h.time[i] - hold - cyc as f64 * period;
-                    if (0.0..period).contains(&tau) { let th = omega * tau; ss += h.coefficients[i].Cl * th.sin(); cs += h.coefficients[i].Cl * th.cos(); nn += 1; }
+                    if (0.0..period).contains(&tau) {
+                        let th = omega * tau;
+                        ss += h.coefficients[i].Cl * th.sin();
+                        cs += h.coefficients[i].Cl * th.cos();
+                        nn += 1;
+                    }
                 }
                 let (cin, cq) = (2.0 * ss / nn as f64, 2.0 * cs / nn as f64);
                 let pbar = amp * omega * b_ref / 2.0;
-                println!("cycle {cyc}: Cl_phi {:.4} (Clbeta_eff {:.4})  Clp_eq {:.4}", cin / amp, cin / amp / a.sin(), cq / pbar);
+                println!(
+                    "cycle {cyc}: Cl_phi {:.4} (Clbeta_eff {:.4})  Clp_eq {:.4}",
+                    cin / amp,
+                    cin / amp / a.sin(),
+                    cq / pbar
+                );
             }
             println!("period {:.1} steps {} {:?}", period, out.stats.steps, t0.elapsed());
         }
         "debug" => {
             let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
             let a = 20f64.to_radians();
-            let opts = UnsteadyOptions { time_step: 0.125, wake_length: 2.0, max_node_speed: 1e9, ..Default::default() };
+            let opts = UnsteadyOptions {
+                time_step: 0.125,
+                wake_length: 2.0,
+                max_node_speed: 1e9,
+                ..Default::default()
+            };
             let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
             for steps in [1usize, 2, 3] {
                 let out = ul.run(&Motion::Impulsive { beta: 0.0 }, steps as f64 * 0.125, None)?;
                 let g = &out.wake.bound_gamma;
                 let (nr, nc) = out.wake.bound_shape;
                 println!("steps {steps}: CN {:.4}", out.history.coefficients.last().unwrap().CN);
-                for i in [0, 1, nr - 1] { println!("  row {i}: {:?}", (0..nc).map(|j| format!("{:.4}", g[i * nc + j])).collect::<Vec<_>>()); }
-                for sh in &out.wake.sheets { println!("  {:?} row0 {:?}", sh.kind, sh.rows[0].iter().take(3).map(|p| format!("{:.3},{:.3},{:.3}", p[0], p[1], p[2])).collect::<Vec<_>>()); }
+                for i in [0, 1, nr - 1] {
+                    println!(
+                        "  row {i}: {:?}",
+                        (0..nc).map(|j| format!("{:.4}", g[i * nc + j])).collect::<Vec<_>>()
+                    );
+                }
+                for sh in &out.wake.sheets {
+                    println!(
+                        "  {:?} row0 {:?}",
+                        sh.kind,
+                        sh.rows[0]
+                            .iter()
+                            .take(3)
+                            .map(|p| format!("{:.3},{:.3},{:.3}", p[0], p[1], p[2]))
+                            .collect::<Vec<_>>()
+                    );
+                }
             }
         }
         _ => {}

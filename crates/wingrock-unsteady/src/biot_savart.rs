@@ -200,7 +200,11 @@ impl SemiInfiniteSet {
         let mut out = [0.0; 3];
         for (((a, d), g), &rc4) in self.start.iter().zip(&self.dir).zip(&self.gamma).zip(&self.core4) {
             let r = [p[0] - a[0], p[1] - a[1], p[2] - a[2]];
-            let e = [d[1] * r[2] - d[2] * r[1], d[2] * r[0] - d[0] * r[2], d[0] * r[1] - d[1] * r[0]];
+            let e = [
+                d[1] * r[2] - d[2] * r[1],
+                d[2] * r[0] - d[0] * r[2],
+                d[0] * r[1] - d[1] * r[0],
+            ];
             let e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
             let den = if rc4 > 0.0 { (e2 * e2 + rc4).sqrt() } else { e2 };
             let nr = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();

@@ -98,7 +98,8 @@ impl CycleTracker {
         }
         let (na, np) = (self.amplitudes.len(), self.periods.len());
         if na >= 2 && np >= 2 {
-            let da = (self.amplitudes[na - 1] - self.amplitudes[na - 2]).abs() / self.amplitudes[na - 1].abs().max(1e-300);
+            let da =
+                (self.amplitudes[na - 1] - self.amplitudes[na - 2]).abs() / self.amplitudes[na - 1].abs().max(1e-300);
             let dp = (self.periods[np - 1] - self.periods[np - 2]).abs() / self.periods[np - 1].abs().max(1e-300);
             if da < self.tolerance && dp < self.tolerance {
                 self.settled_run += 1;
@@ -121,7 +122,11 @@ impl CycleTracker {
         let (&(_, hi), &(_, lo)) = (self.maxima.last()?, self.minima.last()?);
         let rel = |v: &[f64]| {
             let n = v.len();
-            if n >= 2 { (v[n - 1] - v[n - 2]) / v[n - 1].abs().max(1e-300) } else { f64::NAN }
+            if n >= 2 {
+                (v[n - 1] - v[n - 2]) / v[n - 1].abs().max(1e-300)
+            } else {
+                f64::NAN
+            }
         };
         Some(CycleMeasurement {
             amplitude: self.amplitudes[na - 1],

@@ -103,7 +103,13 @@ pub enum UnsteadyError {
     },
 }
 
-pub(crate) fn finite_in(field: &'static str, v: f64, lo: f64, hi: f64, expected: &'static str) -> Result<f64, UnsteadyError> {
+pub(crate) fn finite_in(
+    field: &'static str,
+    v: f64,
+    lo: f64,
+    hi: f64,
+    expected: &'static str,
+) -> Result<f64, UnsteadyError> {
     if v.is_finite() && v >= lo && v <= hi {
         Ok(v)
     } else {

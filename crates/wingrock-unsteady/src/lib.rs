@@ -53,6 +53,8 @@ pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
 pub use options::{FarWake, Kutta, UnsteadyOptions, separation_default};
 pub use ring_lattice::RingLattice;
-pub use run::{History, March, Progress, RunOutcome, RunStats, RunStatus, SheetSnapshot, UnsteadyLattice, WakeSnapshot, run};
+pub use run::{
+    History, March, Progress, RunOutcome, RunStats, RunStatus, SheetSnapshot, UnsteadyLattice, WakeSnapshot, run,
+};
 pub use steady::{SteadySolution, steady_solve};
 pub use wake::{Sheet, SheetKind};

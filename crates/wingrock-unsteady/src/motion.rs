@@ -113,7 +113,13 @@ impl RollInertia {
         let rho = positive("density", density, "a positive density")?;
         let v = positive("speed", speed, "a positive speed")?;
         let i = positive("Ixx", ixx, "a positive roll inertia")?;
-        let cf = finite_in("bearing_friction", friction, 0.0, f64::MAX, "a friction coefficient >= 0")?;
+        let cf = finite_in(
+            "bearing_friction",
+            friction,
+            0.0,
+            f64::MAX,
+            "a friction coefficient >= 0",
+        )?;
         let c1 = rho * area * span * root_chord * root_chord / (2.0 * i);
         let c2 = cf * root_chord / (i * v);
         if !(c1.is_finite() && c1 > 0.0 && c2.is_finite()) {
@@ -152,11 +158,29 @@ impl Motion {
         let half_pi = std::f64::consts::FRAC_PI_2;
         match self {
             Motion::Impulsive { beta } => {
-                finite_in("beta_deg", beta.to_degrees(), -89.0, 89.0, "a sideslip in degrees within (-90, 90)")?;
+                finite_in(
+                    "beta_deg",
+                    beta.to_degrees(),
+                    -89.0,
+                    89.0,
+                    "a sideslip in degrees within (-90, 90)",
+                )?;
             }
             Motion::ForcedRoll(f) => {
-                finite_in("phi0_deg", f.phi0.to_degrees(), -90.0, 90.0, "a roll angle in degrees within [-90, 90]")?;
-                finite_in("amplitude_deg", f.amplitude.to_degrees(), 0.0, 90.0, "an amplitude in degrees within [0, 90]")?;
+                finite_in(
+                    "phi0_deg",
+                    f.phi0.to_degrees(),
+                    -90.0,
+                    90.0,
+                    "a roll angle in degrees within [-90, 90]",
+                )?;
+                finite_in(
+                    "amplitude_deg",
+                    f.amplitude.to_degrees(),
+                    0.0,
+                    90.0,
+                    "an amplitude in degrees within [0, 90]",
+                )?;
                 if (f.phi0.abs() + f.amplitude) > half_pi + 1e-12 {
                     return Err(UnsteadyError::InvalidInput {
                         field: "amplitude_deg",
@@ -164,14 +188,47 @@ impl Motion {
                         expected: "|phi0_deg| + amplitude_deg <= 90",
                     });
                 }
-                positive("reduced_frequency", f.reduced_frequency, "a positive reduced frequency k = Omega b / 2V")?;
-                finite_in("reduced_frequency", f.reduced_frequency, 0.0, 10.0, "a reduced frequency k <= 10")?;
+                positive(
+                    "reduced_frequency",
+                    f.reduced_frequency,
+                    "a positive reduced frequency k = Omega b / 2V",
+                )?;
+                finite_in(
+                    "reduced_frequency",
+                    f.reduced_frequency,
+                    0.0,
+                    10.0,
+                    "a reduced frequency k <= 10",
+                )?;
                 finite_in("hold", f.hold, 0.0, 1e4, "a hold time in c_r/V within [0, 1e4]")?;
             }
-            Motion::Ramp { phi0, rate, phi_end, hold } => {
-                finite_in("phi0_deg", phi0.to_degrees(), -90.0, 90.0, "a roll angle in degrees within [-90, 90]")?;
-                finite_in("phi_end_deg", phi_end.to_degrees(), -90.0, 90.0, "a roll angle in degrees within [-90, 90]")?;
-                finite_in("rate", *rate, -10.0, 10.0, "a roll rate in rad per c_r/V within [-10, 10]")?;
+            Motion::Ramp {
+                phi0,
+                rate,
+                phi_end,
+                hold,
+            } => {
+                finite_in(
+                    "phi0_deg",
+                    phi0.to_degrees(),
+                    -90.0,
+                    90.0,
+                    "a roll angle in degrees within [-90, 90]",
+                )?;
+                finite_in(
+                    "phi_end_deg",
+                    phi_end.to_degrees(),
+                    -90.0,
+                    90.0,
+                    "a roll angle in degrees within [-90, 90]",
+                )?;
+                finite_in(
+                    "rate",
+                    *rate,
+                    -10.0,
+                    10.0,
+                    "a roll rate in rad per c_r/V within [-10, 10]",
+                )?;
                 finite_in("hold", *hold, 0.0, 1e4, "a hold time in c_r/V within [0, 1e4]")?;
             }
             Motion::Table { time, phi } => {
@@ -197,7 +254,13 @@ impl Motion {
                 }
             }
             Motion::FreeRoll(f) => {
-                finite_in("phi0_deg", f.phi0.to_degrees(), -90.0, 90.0, "a roll angle in degrees within [-90, 90]")?;
+                finite_in(
+                    "phi0_deg",
+                    f.phi0.to_degrees(),
+                    -90.0,
+                    90.0,
+                    "a roll angle in degrees within [-90, 90]",
+                )?;
                 finite_in("p0", f.p0, -10.0, 10.0, "a roll rate p c_r / V within [-10, 10]")?;
                 positive("C1", f.c1, "a positive nondimensional inertia rho S b c_r^2 / 2 Ixx")?;
                 finite_in("C2", f.c2, 0.0, 1e6, "a bearing damping >= 0")?;
@@ -230,7 +293,12 @@ impl Motion {
                     (f.phi0 + f.amplitude * s.sin(), f.amplitude * w * s.cos())
                 }
             }
-            Motion::Ramp { phi0, rate, phi_end, hold } => {
+            Motion::Ramp {
+                phi0,
+                rate,
+                phi_end,
+                hold,
+            } => {
                 if t < *hold {
                     (*phi0, 0.0)
                 } else {

@@ -91,11 +91,33 @@ impl Default for UnsteadyOptions {
 impl UnsteadyOptions {
     /// Validate every setting, naming the case key on failure.
     pub fn validated(self) -> Result<Self, UnsteadyError> {
-        finite_in("time_step", self.time_step, 1e-4, 1.0, "a time step V dt / c_r in [1e-4, 1]")?;
-        finite_in("wake_length", self.wake_length, 0.0, 200.0, "a wake length in root chords in [0, 200]")?;
-        finite_in("core_fraction", self.core_fraction, 0.0, 10.0, "a core radius fraction of the panel size in [0, 10]")?;
+        finite_in(
+            "time_step",
+            self.time_step,
+            1e-4,
+            1.0,
+            "a time step V dt / c_r in [1e-4, 1]",
+        )?;
+        finite_in(
+            "wake_length",
+            self.wake_length,
+            0.0,
+            200.0,
+            "a wake length in root chords in [0, 200]",
+        )?;
+        finite_in(
+            "core_fraction",
+            self.core_fraction,
+            0.0,
+            10.0,
+            "a core radius fraction of the panel size in [0, 10]",
+        )?;
         positive("max_node_speed", self.max_node_speed, "a positive speed in units of V")?;
-        positive("coupling_tolerance", self.coupling_tolerance, "a positive residual tolerance")?;
+        positive(
+            "coupling_tolerance",
+            self.coupling_tolerance,
+            "a positive residual tolerance",
+        )?;
         if self.max_sub_iterations == 0 {
             return Err(UnsteadyError::InvalidInput {
                 field: "max_sub_iterations",

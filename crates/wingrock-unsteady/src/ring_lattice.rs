@@ -243,8 +243,16 @@ impl RingLattice {
         let mut out = Vec::with_capacity((nr + 1) * nc + nr * (nc + 1));
         for i in 0..=nr {
             for j in 0..nc {
-                let fwd = if i < nr { (self.ring(i, j), 1.0) } else { (usize::MAX, 0.0) };
-                let back = if i > 0 { (self.ring(i - 1, j), -1.0) } else { (usize::MAX, 0.0) };
+                let fwd = if i < nr {
+                    (self.ring(i, j), 1.0)
+                } else {
+                    (usize::MAX, 0.0)
+                };
+                let back = if i > 0 {
+                    (self.ring(i - 1, j), -1.0)
+                } else {
+                    (usize::MAX, 0.0)
+                };
                 out.push(BoundSegment {
                     a: self.node(i, j),
                     b: self.node(i, j + 1),
@@ -254,8 +262,16 @@ impl RingLattice {
         }
         for i in 0..nr {
             for j in 0..=nc {
-                let left = if j > 0 { (self.ring(i, j - 1), 1.0) } else { (usize::MAX, 0.0) };
-                let right = if j < nc { (self.ring(i, j), -1.0) } else { (usize::MAX, 0.0) };
+                let left = if j > 0 {
+                    (self.ring(i, j - 1), 1.0)
+                } else {
+                    (usize::MAX, 0.0)
+                };
+                let right = if j < nc {
+                    (self.ring(i, j), -1.0)
+                } else {
+                    (usize::MAX, 0.0)
+                };
                 out.push(BoundSegment {
                     a: self.node(i, j),
                     b: self.node(i + 1, j),
@@ -276,18 +292,34 @@ impl RingLattice {
         let end = if last_side {
             let j = seg.b - self.n_rows * (self.n_cols + 1);
             let x_te = self.x_te[j];
-            let f = if b[0] > a[0] { ((x_te - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0) } else { 1.0 };
-            [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])]
+            let f = if b[0] > a[0] {
+                ((x_te - a[0]) / (b[0] - a[0])).clamp(0.0, 1.0)
+            } else {
+                1.0
+            };
+            [
+                a[0] + f * (b[0] - a[0]),
+                a[1] + f * (b[1] - a[1]),
+                a[2] + f * (b[2] - a[2]),
+            ]
         } else {
             b
         };
-        ([0.5 * (a[0] + end[0]), 0.5 * (a[1] + end[1]), 0.5 * (a[2] + end[2])], sub(end, a))
+        (
+            [0.5 * (a[0] + end[0]), 0.5 * (a[1] + end[1]), 0.5 * (a[2] + end[2])],
+            sub(end, a),
+        )
     }
 
     /// The four node indices of ring $(i,j)$ in circulation order.
     pub(crate) fn ring_nodes(&self, r: usize) -> [usize; 4] {
         let (i, j) = (r / self.n_cols, r % self.n_cols);
-        [self.node(i, j), self.node(i, j + 1), self.node(i + 1, j + 1), self.node(i + 1, j)]
+        [
+            self.node(i, j),
+            self.node(i, j + 1),
+            self.node(i + 1, j + 1),
+            self.node(i + 1, j),
+        ]
     }
 }
 

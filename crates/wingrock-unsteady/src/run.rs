@@ -187,9 +187,20 @@ struct Frozen {
 
 impl UnsteadyLattice {
     /// Build and factor the lattice of `geometry` at angle of attack `alpha` (rad).
-    pub fn new(geometry: &Geometry, spec: &LatticeSpec, alpha: f64, options: UnsteadyOptions) -> Result<Self, UnsteadyError> {
+    pub fn new(
+        geometry: &Geometry,
+        spec: &LatticeSpec,
+        alpha: f64,
+        options: UnsteadyOptions,
+    ) -> Result<Self, UnsteadyError> {
         let options = options.validated()?;
-        crate::error::finite_in("alpha_deg", alpha.to_degrees(), -89.0, 89.0, "an angle of attack in degrees within (-90, 90)")?;
+        crate::error::finite_in(
+            "alpha_deg",
+            alpha.to_degrees(),
+            -89.0,
+            89.0,
+            "an angle of attack in degrees within (-90, 90)",
+        )?;
         let lattice = RingLattice::new(geometry, spec)?;
         let n = lattice.len();
         let (_, n_cols) = lattice.shape();
@@ -219,7 +230,9 @@ impl UnsteadyLattice {
             (0..n).map(|i| -nrm[i][1]).collect(),
             (0..n).map(|i| -nrm[i][2]).collect(),
             // p = 1: the relative velocity gains (0, -(z - z_ref), y - y_ref)
-            (0..n).map(|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2])).collect(),
+            (0..n)
+                .map(|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2]))
+                .collect(),
         ];
         let core = options.core_fraction * lattice.panel_size;
         Ok(Self {
@@ -254,7 +267,11 @@ impl UnsteadyLattice {
     /// Edge panels that shed (trailing edge, plus leading edge with separation).
     pub fn edge_panels(&self) -> usize {
         let (_, nc) = self.lattice.shape();
-        if self.options.leading_edge_separation { 2 * nc } else { nc }
+        if self.options.leading_edge_separation {
+            2 * nc
+        } else {
+            nc
+        }
     }
 
     /// Wake rings the settings will hold once the wake is fully developed.
@@ -469,14 +486,29 @@ impl UnsteadyLattice {
         attached.clear();
         lines.clear();
         for sh in &st.sheets {
-            sh.push_segments(nodes, set, Some(&mut *attached), closed.then_some((&mut *lines, far_dir)), true);
+            sh.push_segments(
+                nodes,
+                set,
+                Some(&mut *attached),
+                closed.then_some((&mut *lines, far_dir)),
+                true,
+            );
         }
         let none = SemiInfiniteSet::new(0.0);
         let add = |a: Vec<[f64; 3]>, b: Vec<[f64; 3]>| -> Vec<[f64; 3]> {
-            a.iter().zip(&b).map(|(x, y)| [x[0] + y[0], x[1] + y[1], x[2] + y[2]]).collect()
+            a.iter()
+                .zip(&b)
+                .map(|(x, y)| [x[0] + y[0], x[1] + y[1], x[2] + y[2]])
+                .collect()
         };
-        let u_cp = add(induced_velocities(&l.control, set, lines), induced_velocities(&l.control, attached, &none));
-        let u_mid = add(induced_velocities(&self.mid, set, lines), induced_velocities(&self.mid, attached, &none));
+        let u_cp = add(
+            induced_velocities(&l.control, set, lines),
+            induced_velocities(&l.control, attached, &none),
+        );
+        let u_mid = add(
+            induced_velocities(&self.mid, set, lines),
+            induced_velocities(&self.mid, attached, &none),
+        );
         // the newest rings: unit influence on the control points joins the influence matrix in the
         // edge rings' columns (the implicit unsteady Kutta condition)
         let n = l.len();
@@ -654,7 +686,14 @@ impl UnsteadyLattice {
         let (_, ref_span, _) = self.lattice.reference();
         let frozen = self.advance_wake(&mut march.st, beta, &mut march.scratch)?;
         let state = motion.prescribed(march.st.t + self.options.time_step, ref_span);
-        let c = self.conclude(&mut march.st, &frozen, state, beta, &mut march.gamma1, &mut march.gamma_dot)?;
+        let c = self.conclude(
+            &mut march.st,
+            &frozen,
+            state,
+            beta,
+            &mut march.gamma1,
+            &mut march.gamma_dot,
+        )?;
         Ok((march.st.t, c))
     }
 
@@ -712,7 +751,11 @@ impl UnsteadyLattice {
         let mut stats = RunStats::default();
         let mut sub_total = 0usize;
         let mut free_steps = 0usize;
-        let mut status = if free.is_some() { RunStatus::Unsettled } else { RunStatus::Completed };
+        let mut status = if free.is_some() {
+            RunStatus::Unsettled
+        } else {
+            RunStatus::Completed
+        };
         let mut gamma1 = vec![0.0; n];
         let mut gamma_dot = vec![0.0; n];
         for _ in 0..n_steps {

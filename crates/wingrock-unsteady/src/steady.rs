@@ -27,7 +27,12 @@ pub struct SteadySolution {
 
 /// Solve the steady attached flow at `alpha`, `beta` (rad) with the wake along `wake_dir`
 /// (geometry axes; normalised here).
-pub fn steady_solve(lattice: &RingLattice, alpha: f64, beta: f64, wake_dir: [f64; 3]) -> Result<SteadySolution, UnsteadyError> {
+pub fn steady_solve(
+    lattice: &RingLattice,
+    alpha: f64,
+    beta: f64,
+    wake_dir: [f64; 3],
+) -> Result<SteadySolution, UnsteadyError> {
     let dn = dot(wake_dir, wake_dir).sqrt();
     if !(dn.is_finite() && dn > 0.0) {
         return Err(UnsteadyError::InvalidInput {
@@ -55,11 +60,17 @@ pub fn steady_solve(lattice: &RingLattice, alpha: f64, beta: f64, wake_dir: [f64
             let s = segment_velocity(p, a, b, guard);
             let lb = semi_infinite_velocity(p, b, d, guard);
             let la = semi_infinite_velocity(p, a, d, guard);
-            v = [v[0] + s[0] + lb[0] - la[0], v[1] + s[1] + lb[1] - la[1], v[2] + s[2] + lb[2] - la[2]];
+            v = [
+                v[0] + s[0] + lb[0] - la[0],
+                v[1] + s[1] + lb[1] - la[1],
+                v[2] + s[2] + lb[2] - la[2],
+            ];
         }
         v
     };
-    let aic = Mat::<f64>::from_fn(n, n, |c, r| dot(unit_velocity(r, lattice.control[c]), lattice.normal[c]));
+    let aic = Mat::<f64>::from_fn(n, n, |c, r| {
+        dot(unit_velocity(r, lattice.control[c]), lattice.normal[c])
+    });
     let vb = body_freestream(alpha, 0.0, beta);
     let b = Mat::<f64>::from_fn(n, 1, |c, _| -dot(vb, lattice.normal[c]));
     let x = aic.partial_piv_lu().solve(&b);

@@ -156,7 +156,11 @@ impl Sheet {
             for j in 0..m {
                 let g_here = if k < nrows { self.gamma[k][j] } else { 0.0 };
                 let g_prev = if k > 0 { self.gamma[k - 1][j] } else { 0.0 };
-                let (a, b, g) = (node(k as isize - 1, j), node(k as isize - 1, j + 1), s * (g_here - g_prev));
+                let (a, b, g) = (
+                    node(k as isize - 1, j),
+                    node(k as isize - 1, j + 1),
+                    s * (g_here - g_prev),
+                );
                 match (&mut attached, k) {
                     (Some(att), 0) => att.push(a, b, g),
                     _ => push(set, a, b, g, col_core(j)),
@@ -168,7 +172,13 @@ impl Sheet {
             for j in 0..=m {
                 let gl = if j > 0 { self.gamma[k][j - 1] } else { 0.0 };
                 let gr = if j < m { self.gamma[k][j] } else { 0.0 };
-                push(set, node(k as isize - 1, j), node(k as isize, j), s * (gl - gr), node_core(j));
+                push(
+                    set,
+                    node(k as isize - 1, j),
+                    node(k as isize, j),
+                    s * (gl - gr),
+                    node_core(j),
+                );
             }
         }
         if let Some((lines, dir)) = far {

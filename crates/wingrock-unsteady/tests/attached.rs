@@ -45,7 +45,11 @@ fn ring_lattice_with_a_body_axis_wake_is_the_horseshoe_lattice() {
         }
         let sym = steady_solve(&rings, alpha, 0.0, [1.0, 0.0, 0.0]).unwrap();
         let cn_hs = -model.loads(&FlightState::steady(alpha, 0.0).unwrap()).body.cz;
-        assert!((sym.coefficients.CN - cn_hs).abs() < 1e-9 * cn_hs, "CN {} vs {cn_hs}", sym.coefficients.CN);
+        assert!(
+            (sym.coefficients.CN - cn_hs).abs() < 1e-9 * cn_hs,
+            "CN {} vs {cn_hs}",
+            sym.coefficients.CN
+        );
     }
 }
 
@@ -67,7 +71,11 @@ fn impulsive_start_settles_on_the_steady_solve() {
         let steady = steady_solve(&rings, alpha, 0.0, [alpha.cos(), 0.0, alpha.sin()]).unwrap();
         let gap = cl / steady.coefficients.CL - 1.0;
         eprintln!("{name}: unsteady {cl} steady {} gap {gap:e}", steady.coefficients.CL);
-        assert!(gap.abs() < 5e-3, "{name}: CL {cl} vs steady {} ({gap:e})", steady.coefficients.CL);
+        assert!(
+            gap.abs() < 5e-3,
+            "{name}: CL {cl} vs steady {} ({gap:e})",
+            steady.coefficients.CL
+        );
     }
 }
 
@@ -78,7 +86,11 @@ fn rolling_moment_is_odd_in_sideslip() {
     let g = delta80();
     let alpha = 10f64.to_radians();
     let lattice = UnsteadyLattice::new(&g, &spec(4), alpha, attached(0.125, 2.0)).unwrap();
-    let run = |b: f64| lattice.run(&Motion::Impulsive { beta: b.to_radians() }, 6.0, None).unwrap();
+    let run = |b: f64| {
+        lattice
+            .run(&Motion::Impulsive { beta: b.to_radians() }, 6.0, None)
+            .unwrap()
+    };
     let zero = run(0.0).history.coefficients.last().unwrap().Cl;
     let plus = run(5.0).history.coefficients.last().unwrap().Cl;
     let minus = run(-5.0).history.coefficients.last().unwrap().Cl;

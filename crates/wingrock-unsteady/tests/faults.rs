@@ -16,10 +16,34 @@ fn bad_options_name_their_key() {
     let g = delta80();
     let alpha = 0.3;
     for (opts, key) in [
-        (UnsteadyOptions { time_step: -0.1, ..Default::default() }, "time_step"),
-        (UnsteadyOptions { time_step: f64::NAN, ..Default::default() }, "time_step"),
-        (UnsteadyOptions { wake_length: -1.0, ..Default::default() }, "wake_length"),
-        (UnsteadyOptions { core_fraction: f64::INFINITY, ..Default::default() }, "core_fraction"),
+        (
+            UnsteadyOptions {
+                time_step: -0.1,
+                ..Default::default()
+            },
+            "time_step",
+        ),
+        (
+            UnsteadyOptions {
+                time_step: f64::NAN,
+                ..Default::default()
+            },
+            "time_step",
+        ),
+        (
+            UnsteadyOptions {
+                wake_length: -1.0,
+                ..Default::default()
+            },
+            "wake_length",
+        ),
+        (
+            UnsteadyOptions {
+                core_fraction: f64::INFINITY,
+                ..Default::default()
+            },
+            "core_fraction",
+        ),
     ] {
         let e = UnsteadyLattice::new(&g, &spec(2), alpha, opts).unwrap_err();
         assert_eq!(field_of(e), key);
@@ -39,11 +63,23 @@ fn bad_motions_name_their_key() {
             hold: 0.0,
         })
     };
-    assert_eq!(field_of(lattice.run(&forced(0.1, -1.0), 1.0, None).unwrap_err()), "reduced_frequency");
-    assert_eq!(field_of(lattice.run(&forced(2.0, 0.1), 1.0, None).unwrap_err()), "amplitude_deg");
-    assert_eq!(field_of(lattice.run(&Motion::Impulsive { beta: 0.0 }, -1.0, None).unwrap_err()), "duration");
+    assert_eq!(
+        field_of(lattice.run(&forced(0.1, -1.0), 1.0, None).unwrap_err()),
+        "reduced_frequency"
+    );
+    assert_eq!(
+        field_of(lattice.run(&forced(2.0, 0.1), 1.0, None).unwrap_err()),
+        "amplitude_deg"
+    );
+    assert_eq!(
+        field_of(lattice.run(&Motion::Impulsive { beta: 0.0 }, -1.0, None).unwrap_err()),
+        "duration"
+    );
     let still = FreeRoll::new(0.0, RollInertia { c1: 1.0, c2: 0.0 });
-    assert_eq!(field_of(lattice.run(&Motion::FreeRoll(still), 0.0, None).unwrap_err()), "phi0_deg");
+    assert_eq!(
+        field_of(lattice.run(&Motion::FreeRoll(still), 0.0, None).unwrap_err()),
+        "phi0_deg"
+    );
     let table = Motion::Table {
         time: vec![0.0, 1.0, 1.0],
         phi: vec![0.0, 0.1, 0.2],

@@ -14,13 +14,34 @@ fn leading_edge_sheet_rolls_up_above_the_wing_and_adds_normal_force() {
         ..Default::default()
     };
     let sep = UnsteadyLattice::new(&g, &spec(6), alpha, opts).unwrap();
-    let att = UnsteadyLattice::new(&g, &spec(6), alpha, UnsteadyOptions { leading_edge_separation: false, ..opts }).unwrap();
+    let att = UnsteadyLattice::new(
+        &g,
+        &spec(6),
+        alpha,
+        UnsteadyOptions {
+            leading_edge_separation: false,
+            ..opts
+        },
+    )
+    .unwrap();
     let out = sep.run(&Motion::Impulsive { beta: 0.0 }, 6.0, None).unwrap();
     let cn_sep = out.history.coefficients.last().unwrap().CN;
-    let cn_att = att.run(&Motion::Impulsive { beta: 0.0 }, 6.0, None).unwrap().history.coefficients.last().unwrap().CN;
+    let cn_att = att
+        .run(&Motion::Impulsive { beta: 0.0 }, 6.0, None)
+        .unwrap()
+        .history
+        .coefficients
+        .last()
+        .unwrap()
+        .CN;
     eprintln!("CN separated {cn_sep} attached {cn_att}");
     assert!(cn_sep > cn_att, "vortex lift: {cn_sep} vs {cn_att}");
-    let le = out.wake.sheets.iter().find(|s| s.kind == SheetKind::LeadingEdge).unwrap();
+    let le = out
+        .wake
+        .sheets
+        .iter()
+        .find(|s| s.kind == SheetKind::LeadingEdge)
+        .unwrap();
     // every node of the sheet that is over the wing (x < 1) is above it
     let over: Vec<[f64; 3]> = le.rows.iter().flatten().copied().filter(|p| p[0] < 1.0).collect();
     assert!(!over.is_empty());
