@@ -120,12 +120,13 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
             notes.push(format!("note: {section} is not used by `wingrock unsteady`"));
         }
     }
-    if let Some(u) = &raw.units {
-        if u != "US" && u != "SI" {
-            return Err(format!(
-                "invalid units = \"{u}\": expected \"US\" or \"SI\" (any consistent set)"
-            ));
-        }
+    if let Some(u) = &raw.units
+        && u != "US"
+        && u != "SI"
+    {
+        return Err(format!(
+            "invalid units = \"{u}\": expected \"US\" or \"SI\" (any consistent set)"
+        ));
     }
     let g = raw
         .geometry
@@ -252,7 +253,7 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
                     "invalid unsteady.cycles = {cycles}: expected a number of cycles in (0, 1000]"
                 ));
             }
-            if !(k > 0.0) {
+            if k.is_nan() || k <= 0.0 {
                 return Err(format!(
                     "invalid unsteady.reduced_frequency = {k}: expected k = Omega b / 2V > 0"
                 ));
@@ -405,7 +406,7 @@ pub fn unsteady(
     let observer = |p: Progress| {
         if let Some(b) = &bar {
             b.set_position(((p.time / p.end_time) * 1000.0).min(1000.0) as u64);
-            if p.step % 16 == 0 {
+            if p.step.is_multiple_of(16) {
                 b.set_message(format!("{:.1}, phi {:.2} deg", p.time, p.phi.to_degrees()));
             }
         }

@@ -45,10 +45,10 @@ fn svg(title: &str, xl: &str, yl: &str, series: &[(&str, Vec<(f64, f64)>, bool)]
         y0 = y0.min(y);
         y1 = y1.max(y);
     }
-    if !(x1 > x0) {
+    if x1.partial_cmp(&x0) != Some(std::cmp::Ordering::Greater) {
         x1 = x0 + 1.0;
     }
-    if !(y1 > y0) {
+    if y1.partial_cmp(&y0) != Some(std::cmp::Ordering::Greater) {
         y1 = y0 + 1.0;
     }
     let pad = 0.05 * (y1 - y0);
@@ -311,7 +311,7 @@ fn main() -> R<()> {
         for line in csv.lines().skip(1) {
             let f: Vec<&str> = line.split(',').collect();
             let (a_r, alpha, cl): (f64, f64, f64) = (f[0].parse()?, f[1].parse()?, f[2].parse()?);
-            if (a_r - ar).abs() > 1e-9 || alpha > 25.0 || alpha < 4.0 {
+            if (a_r - ar).abs() > 1e-9 || !(4.0..=25.0).contains(&alpha) {
                 continue;
             }
             let a = alpha.to_radians();

@@ -860,22 +860,22 @@ impl UnsteadyLattice {
                     phi: phi1,
                 });
             }
-            if let (Some(tr), Some(f)) = (tracker.as_mut(), free) {
-                if t1 > f.hold {
-                    match tr.push(t1, phi1, p1) {
-                        Verdict::Running => {}
-                        Verdict::Settled => {
-                            status = RunStatus::LimitCycle;
-                            break;
-                        }
-                        Verdict::Decayed => {
-                            status = RunStatus::Decays;
-                            break;
-                        }
-                        Verdict::Diverged => {
-                            status = RunStatus::Diverges;
-                            break;
-                        }
+            if let (Some(tr), Some(f)) = (tracker.as_mut(), free)
+                && t1 > f.hold
+            {
+                match tr.push(t1, phi1, p1) {
+                    Verdict::Running => {}
+                    Verdict::Settled => {
+                        status = RunStatus::LimitCycle;
+                        break;
+                    }
+                    Verdict::Decayed => {
+                        status = RunStatus::Decays;
+                        break;
+                    }
+                    Verdict::Diverged => {
+                        status = RunStatus::Diverges;
+                        break;
                     }
                 }
             }
