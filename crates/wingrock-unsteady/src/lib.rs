@@ -13,7 +13,8 @@
 //!    sub-iterated (strong) coupling with $\phi'' = C_1C_l - C_2\phi'$;
 //!
 //! with [`biot_savart`] (flat struct-of-arrays sums, tested on their own), [`cycle`] (limit-cycle
-//! measurement) and [`steady`] (the steady ring solve the attached limit must reproduce).
+//! measurement), [`steady`] (the steady ring solve the attached limit must reproduce) and
+//! [`identify`] (the Eq. 2–3 derivatives fitted to forced-roll cycles: the link to the theory).
 //!
 //! Conventions: wing-fixed geometry axes inside ($x$ aft, $y$ right, $z$ up); coefficients in body
 //! axes ($x$ forward, $y$ right, $z$ down), $C_l$ positive right wing down; lengths in root chords
@@ -39,6 +40,7 @@
 pub mod biot_savart;
 pub mod cycle;
 pub mod error;
+pub mod identify;
 pub mod loads;
 pub mod motion;
 pub mod options;
@@ -49,6 +51,7 @@ pub mod wake;
 
 pub use cycle::CycleMeasurement;
 pub use error::UnsteadyError;
+pub use identify::{CycleResponse, IdentifiedDerivatives};
 pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
 pub use options::{FarWake, Kutta, UnsteadyOptions, separation_default};

@@ -259,6 +259,11 @@ impl UnsteadyLattice {
         &self.options
     }
 
+    /// The angle of attack, rad.
+    pub fn alpha(&self) -> f64 {
+        self.alpha
+    }
+
     /// The wake core radius in root chords.
     pub fn core_radius(&self) -> f64 {
         self.core

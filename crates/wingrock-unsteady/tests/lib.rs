@@ -3,5 +3,6 @@
 mod attached;
 mod common;
 mod faults;
+mod identify;
 mod kernels;
 mod separated;

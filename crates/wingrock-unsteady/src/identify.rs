@@ -1,0 +1,195 @@
+//! Derivatives of the paper's rolling-moment model identified from forced-roll cycles of the
+//! lattice: the describing-function link between the unsteady lattice and Hsu & Lan's theory.
+//!
+//! At the average dynamic conditions of an outer iterate $(A, \Omega)$ the wing rolls as
+//! $\phi = A\cos\Omega t$, so $\beta = \phi\sin\alpha$ and $\bar p = -A\bar\Omega\sin\Omega t$ with
+//! $\bar\Omega = \Omega b/2V$. For the model of Eqs. 2–3 (docs/theory.md §1),
+//! $C_l = C_{l_\beta}\beta + (C_{l_{p0}} + C_{l_{p\beta}}|\beta| + C_{l_{pp}}|\bar p|)\,\bar p$, the
+//! first harmonic of one cycle is
+//!
+//! $$C_l \approx a_1\cos\Omega t + b_1\sin\Omega t,\qquad
+//! \frac{a_1}{A\sin\alpha} = C_{l_\beta},\qquad
+//! \frac{b_1}{-A\bar\Omega} = C_{l_{p0}} + \frac{4}{3\pi}C_{l_{p\beta}}A\sin\alpha + \frac{8}{3\pi}C_{l_{pp}}A\bar\Omega,$$
+//!
+//! using $\frac1\pi\int_0^{2\pi}|\cos\theta|\sin^2\theta\,d\theta = \frac{4}{3\pi}$ and
+//! $\frac1\pi\int_0^{2\pi}|\sin\theta|\sin^2\theta\,d\theta = \frac{8}{3\pi}$. The in-phase part gives
+//! the stiffness (Eq. 7's $\Omega^2 = -L_\beta\sin\alpha$), the quadrature part the equivalent damping,
+//! which is linear in $A$ and in $A\bar\Omega$: a design of at least three cycles with independent
+//! $A$ and $A\bar\Omega$ identifies $C_{l_{p0}}$, $C_{l_{p\beta}}$, $C_{l_{pp}}$ by least squares, and
+//! the residual says how well Eq. 3's form holds for the lattice.
+
+use crate::error::UnsteadyError;
+use crate::motion::{ForcedRoll, Motion};
+use crate::run::UnsteadyLattice;
+use serde::Serialize;
+
+/// The first harmonic of the rolling moment over the last cycle of a forced roll.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct CycleResponse {
+    /// Roll amplitude $A$, rad.
+    pub amplitude: f64,
+    /// Reduced frequency $k = \bar\Omega = \Omega b/2V$.
+    pub reduced_frequency: f64,
+    /// In-phase coefficient per rad of sideslip amplitude, $a_1/(A\sin\alpha)$: the equivalent $C_{l_\beta}$.
+    pub cl_beta_equivalent: f64,
+    /// Quadrature coefficient per unit $\bar p$ amplitude, $b_1/(-A\bar\Omega)$: the equivalent damping.
+    pub cl_p_equivalent: f64,
+}
+
+/// The derivatives of Eqs. 2–3 fitted to a design of cycles.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct IdentifiedDerivatives {
+    /// $C_{l_\beta}$ per rad: the mean of the cycles' in-phase coefficients.
+    pub cl_beta: f64,
+    /// $C_{l_{p0}}$ per unit $\bar p$.
+    pub cl_p0: f64,
+    /// $C_{l_{p\beta}}$ per rad per unit $\bar p$.
+    pub cl_pbeta: f64,
+    /// $C_{l_{pp}}$ per unit $\bar p^2$.
+    pub cl_pp: f64,
+    /// RMS misfit of the damping fit, per unit $\bar p$.
+    pub damping_residual: f64,
+    /// RMS spread of the in-phase coefficient about `cl_beta` (the part Eq. 2's linear stiffness
+    /// cannot carry).
+    pub stiffness_residual: f64,
+    /// The cycles the fit used.
+    pub design: Vec<CycleResponse>,
+}
+
+/// The first-harmonic coefficients $(a_1, b_1)$ of `cl` on $\phi = A\cos\Omega t$ over one period
+/// `[t0, t0 + 2π/Ω)` of samples `(t, C_l)`, by the trapezoidal rule on the uniform samples
+/// (spectrally accurate for a periodic integrand).
+pub fn first_harmonic(samples: &[(f64, f64)], t0: f64, omega: f64) -> (f64, f64) {
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let (mut a, mut b, mut n) = (0.0, 0.0, 0usize);
+    for &(t, c) in samples {
+        let tau = t - t0;
+        if (0.0..period).contains(&tau) {
+            let th = omega * tau;
+            a += c * th.cos();
+            b += c * th.sin();
+            n += 1;
+        }
+    }
+    if n == 0 {
+        return (f64::NAN, f64::NAN);
+    }
+    (2.0 * a / n as f64, 2.0 * b / n as f64)
+}
+
+/// Least-squares fit of Eq. 3's damping terms and the mean stiffness to a design of cycles at
+/// angle of attack `alpha` (rad). Needs three cycles or more whose $A$ and $A\bar\Omega$ vary
+/// independently.
+pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives, UnsteadyError> {
+    if design.len() < 3 {
+        return Err(UnsteadyError::InvalidInput {
+            field: "identification design",
+            value: design.len() as f64,
+            expected: "at least three forced-roll cycles",
+        });
+    }
+    let c1 = 4.0 / (3.0 * std::f64::consts::PI);
+    let c2 = 8.0 / (3.0 * std::f64::consts::PI);
+    let sa = alpha.sin();
+    // normal equations of y = x0 + x1 (c1 A sin α) + x2 (c2 A k)
+    let rows: Vec<([f64; 3], f64)> = design
+        .iter()
+        .map(|r| ([1.0, c1 * r.amplitude * sa, c2 * r.amplitude * r.reduced_frequency], r.cl_p_equivalent))
+        .collect();
+    let mut m = [[0.0; 3]; 3];
+    let mut v = [0.0; 3];
+    for (x, y) in &rows {
+        for i in 0..3 {
+            v[i] += x[i] * y;
+            for j in 0..3 {
+                m[i][j] += x[i] * x[j];
+            }
+        }
+    }
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&m);
+    let scale = m[0][0] * m[1][1] * m[2][2];
+    if !(d.abs() > 1e-12 * scale.abs()) || !d.is_finite() {
+        return Err(UnsteadyError::InvalidInput {
+            field: "identification design",
+            value: d,
+            expected: "cycles whose amplitude A and A k vary independently (the damping fit is singular)",
+        });
+    }
+    let mut x = [0.0; 3];
+    for k in 0..3 {
+        let mut mk = m;
+        for i in 0..3 {
+            mk[i][k] = v[i];
+        }
+        x[k] = det(&mk) / d;
+    }
+    let n = rows.len() as f64;
+    let damping_residual = (rows
+        .iter()
+        .map(|(r, y)| (x[0] + x[1] * r[1] + x[2] * r[2] - y).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    let cl_beta = design.iter().map(|r| r.cl_beta_equivalent).sum::<f64>() / n;
+    let stiffness_residual = (design.iter().map(|r| (r.cl_beta_equivalent - cl_beta).powi(2)).sum::<f64>() / n).sqrt();
+    Ok(IdentifiedDerivatives {
+        cl_beta,
+        cl_p0: x[0],
+        cl_pbeta: x[1],
+        cl_pp: x[2],
+        damping_residual,
+        stiffness_residual,
+        design: design.to_vec(),
+    })
+}
+
+impl UnsteadyLattice {
+    /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold for `cycles` cycles and
+    /// return the first harmonic of the last one (the phase origin shifted so that
+    /// $\phi = A\cos$, as in the module docs).
+    pub fn cycle_response(&self, amplitude: f64, reduced_frequency: f64, cycles: usize) -> Result<CycleResponse, UnsteadyError> {
+        let (_, b, _) = self.lattice().reference();
+        let omega = 2.0 * reduced_frequency / b;
+        let period = 2.0 * std::f64::consts::PI / omega;
+        let hold = 5.0;
+        let cycles = cycles.max(2);
+        let motion = Motion::ForcedRoll(ForcedRoll {
+            phi0: 0.0,
+            amplitude,
+            reduced_frequency,
+            hold,
+        });
+        let out = self.run(&motion, hold + cycles as f64 * period, None)?;
+        let samples: Vec<(f64, f64)> = out
+            .history
+            .time
+            .iter()
+            .zip(&out.history.coefficients)
+            .map(|(&t, c)| (t, c.Cl))
+            .collect();
+        // φ = A sin Ωτ = A cos(Ωτ − π/2): the cosine phase starts a quarter period after a
+        // zero crossing; the last window of that phase that ends inside the run
+        let t0 = hold + (cycles as f64 - 1.75) * period;
+        let (a1, b1) = first_harmonic(&samples, t0, omega);
+        let sa = self.alpha().sin();
+        Ok(CycleResponse {
+            amplitude,
+            reduced_frequency,
+            cl_beta_equivalent: a1 / (amplitude * sa),
+            cl_p_equivalent: b1 / (-amplitude * reduced_frequency),
+        })
+    }
+
+    /// Identify the Eq. 2–3 derivatives from forced-roll cycles at each `(A, k)` of `design`.
+    pub fn identify(&self, design: &[(f64, f64)], cycles: usize) -> Result<IdentifiedDerivatives, UnsteadyError> {
+        let responses = design
+            .iter()
+            .map(|&(a, k)| self.cycle_response(a, k, cycles))
+            .collect::<Result<Vec<_>, _>>()?;
+        fit(self.alpha(), &responses)
+    }
+}
