@@ -147,6 +147,47 @@ pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives
     })
 }
 
+/// The first-order (describing-function) limit cycle of $\phi'' = C_1 C_l$ with the identified
+/// derivatives: Eq. 7's frequency and Eq. 9's amplitude in the form of the module docs.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FirstOrderCycle {
+    /// $\Omega' = \Omega c_r/V = \sqrt{-C_1 C_{l_\beta}\sin\alpha}$.
+    pub omega: f64,
+    /// Reduced frequency $k = \Omega' b/2c_r$.
+    pub reduced_frequency: f64,
+    /// Amplitude where the equivalent damping vanishes, rad (None: no positive root).
+    pub amplitude: Option<f64>,
+    /// Whether that cycle is stable (the equivalent damping grows with amplitude through it).
+    pub stable: bool,
+}
+
+impl IdentifiedDerivatives {
+    /// The cycle of $\phi'' = C_1 C_l$ (time in $c_r/V$) at angle of attack `alpha` for a wing of
+    /// span `b_over_cr` root chords; `None` when the stiffness does not restore ($\Omega'^2 \le 0$).
+    ///
+    /// $$\Omega'^2 = -C_1 C_{l_\beta}\sin\alpha,\qquad
+    /// A = \frac{-C_{l_{p0}}}{\frac{4}{3\pi}C_{l_{p\beta}}\sin\alpha + \frac{8}{3\pi}C_{l_{pp}}k}$$
+    pub fn first_order_cycle(&self, c1: f64, alpha: f64, b_over_cr: f64) -> Option<FirstOrderCycle> {
+        let w2 = -c1 * self.cl_beta * alpha.sin();
+        if !(w2.is_finite() && w2 > 0.0) {
+            return None;
+        }
+        let omega = w2.sqrt();
+        let k = 0.5 * omega * b_over_cr;
+        let slope = 4.0 / (3.0 * std::f64::consts::PI) * self.cl_pbeta * alpha.sin()
+            + 8.0 / (3.0 * std::f64::consts::PI) * self.cl_pp * k;
+        let a = -self.cl_p0 / slope;
+        let amplitude = (a.is_finite() && a > 0.0).then_some(a);
+        Some(FirstOrderCycle {
+            omega,
+            reduced_frequency: k,
+            amplitude,
+            // damping C_lp,eq = C_lp0 + slope A is negative above the cycle when slope < 0
+            stable: amplitude.is_some() && slope < 0.0,
+        })
+    }
+}
+
 impl UnsteadyLattice {
     /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold for `cycles` cycles and
     /// return the first harmonic of the last one (the phase origin shifted so that
