@@ -79,3 +79,30 @@ fn attached_forced_roll_stiffness_is_the_static_cl_beta() {
     eprintln!("in-phase {} static {}", r.cl_beta_equivalent, cl_beta);
     assert!((r.cl_beta_equivalent / cl_beta - 1.0).abs() < 0.01, "{} vs {cl_beta}", r.cl_beta_equivalent);
 }
+
+/// The describing-function cycle is Eq. 9: with the derivative set of docs/theory.md §4.1
+/// (C_lβ = −0.10, C_lp0 = 0.05, C_lpβ = −0.30, C_lpp = −1.0 at α = 30°, the 80° delta rig with
+/// the fixture's S = 0.17633 ft², b = 0.35265 ft, I_xx = 2.7e-4 slug ft², 50 ft/s, sea level)
+/// it must give Eq. 9's A = 0.6159798 rad and Eq. 7's Ω = 5.849352 rad/s, to the 7 digits the
+/// closed form is quoted with (fixtures/delta80_derivatives.toml and docs/validation/core.md).
+#[test]
+fn first_order_cycle_is_eq9() {
+    use wingrock_unsteady::RollInertia;
+    let (s, b) = (0.17633, 0.35265);
+    let c1 = RollInertia::from_dimensional(0.002377, 50.0, 2.7e-4, 0.0, s, b, 1.0).unwrap().c1;
+    let id = wingrock_unsteady::IdentifiedDerivatives {
+        cl_beta: -0.10,
+        cl_p0: 0.05,
+        cl_pbeta: -0.30,
+        cl_pp: -1.0,
+        damping_residual: 0.0,
+        stiffness_residual: 0.0,
+        design: Vec::new(),
+    };
+    let cyc = id.first_order_cycle(c1, 30f64.to_radians(), b).unwrap();
+    let a = cyc.amplitude.unwrap();
+    assert!((a / 0.6159798 - 1.0).abs() < 2e-7, "A = {a}");
+    // Omega' = Omega c_r / V with c_r = 1 ft, V = 50 ft/s
+    assert!((cyc.omega * 50.0 / 5.849352 - 1.0).abs() < 2e-7, "Omega = {}", cyc.omega * 50.0);
+    assert!(cyc.stable);
+}
