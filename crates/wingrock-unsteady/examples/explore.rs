@@ -265,10 +265,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "identify" => {
             let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(Wing::delta(sweep.to_radians(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let g = Geometry::new(
+                Wing::delta(sweep.to_radians(), 1.0)?,
+                None,
+                MomentReference::new(0.6, 0.0, 0.0)?,
+                ReferenceOverrides::default(),
+            )?;
             let spec = LatticeSpec::new(env("N", 8.0) as usize, env("N", 8.0) as usize, Spacing::Uniform);
             let a = env("ALPHA", 25.0).to_radians();
-            let opts = UnsteadyOptions { time_step: env("DT", 0.125), leading_edge_separation: env("LE", 1.0) > 0.5, ..Default::default() };
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.125),
+                leading_edge_separation: env("LE", 1.0) > 0.5,
+                ..Default::default()
+            };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
             let (s_ref, b_ref, _) = ul.lattice().reference();
             let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
@@ -279,7 +288,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let t0 = Instant::now();
             let id = ul.identify(&design, 3)?;
             println!("{}", serde_json::to_string(&id).unwrap());
-            println!("first-order cycle: {:?}  ({:?})", id.first_order_cycle(c1, a, b_ref), t0.elapsed());
+            println!(
+                "first-order cycle: {:?}  ({:?})",
+                id.first_order_cycle(c1, a, b_ref),
+                t0.elapsed()
+            );
         }
         _ => {}
     }

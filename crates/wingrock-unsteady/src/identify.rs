@@ -94,7 +94,12 @@ pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives
     // normal equations of y = x0 + x1 (c1 A sin α) + x2 (c2 A k)
     let rows: Vec<([f64; 3], f64)> = design
         .iter()
-        .map(|r| ([1.0, c1 * r.amplitude * sa, c2 * r.amplitude * r.reduced_frequency], r.cl_p_equivalent))
+        .map(|r| {
+            (
+                [1.0, c1 * r.amplitude * sa, c2 * r.amplitude * r.reduced_frequency],
+                r.cl_p_equivalent,
+            )
+        })
         .collect();
     let mut m = [[0.0; 3]; 3];
     let mut v = [0.0; 3];
@@ -135,7 +140,12 @@ pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives
         / n)
         .sqrt();
     let cl_beta = design.iter().map(|r| r.cl_beta_equivalent).sum::<f64>() / n;
-    let stiffness_residual = (design.iter().map(|r| (r.cl_beta_equivalent - cl_beta).powi(2)).sum::<f64>() / n).sqrt();
+    let stiffness_residual = (design
+        .iter()
+        .map(|r| (r.cl_beta_equivalent - cl_beta).powi(2))
+        .sum::<f64>()
+        / n)
+        .sqrt();
     Ok(IdentifiedDerivatives {
         cl_beta,
         cl_p0: x[0],
@@ -192,7 +202,12 @@ impl UnsteadyLattice {
     /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold for `cycles` cycles and
     /// return the first harmonic of the last one (the phase origin shifted so that
     /// $\phi = A\cos$, as in the module docs).
-    pub fn cycle_response(&self, amplitude: f64, reduced_frequency: f64, cycles: usize) -> Result<CycleResponse, UnsteadyError> {
+    pub fn cycle_response(
+        &self,
+        amplitude: f64,
+        reduced_frequency: f64,
+        cycles: usize,
+    ) -> Result<CycleResponse, UnsteadyError> {
         let (_, b, _) = self.lattice().reference();
         let omega = 2.0 * reduced_frequency / b;
         let period = 2.0 * std::f64::consts::PI / omega;

@@ -39,8 +39,16 @@ fn the_fit_recovers_eq3_derivatives() {
         })
         .collect();
     let id = fit(alpha, &responses).unwrap();
-    for (got, want, name) in [(id.cl_beta, cb, "Cl_beta"), (id.cl_p0, c0, "Cl_p0"), (id.cl_pbeta, cpb, "Cl_pbeta"), (id.cl_pp, cpp, "Cl_pp")] {
-        assert!((got - want).abs() < 1e-6 * want.abs().max(1.0), "{name}: {got} vs {want}");
+    for (got, want, name) in [
+        (id.cl_beta, cb, "Cl_beta"),
+        (id.cl_p0, c0, "Cl_p0"),
+        (id.cl_pbeta, cpb, "Cl_pbeta"),
+        (id.cl_pp, cpp, "Cl_pp"),
+    ] {
+        assert!(
+            (got - want).abs() < 1e-6 * want.abs().max(1.0),
+            "{name}: {got} vs {want}"
+        );
     }
     assert!(id.damping_residual < 1e-6 && id.stiffness_residual < 1e-6);
 }
@@ -74,35 +82,53 @@ fn attached_forced_roll_stiffness_is_the_static_cl_beta() {
     let lattice = UnsteadyLattice::new(&delta80(), &spec(4), alpha, opts).unwrap();
     let r = lattice.cycle_response(2f64.to_radians(), 0.02, 2).unwrap();
     let beta = 2f64.to_radians();
-    let out = lattice.run(&wingrock_unsteady::Motion::Impulsive { beta }, 30.0, None).unwrap();
+    let out = lattice
+        .run(&wingrock_unsteady::Motion::Impulsive { beta }, 30.0, None)
+        .unwrap();
     let cl_beta = out.history.coefficients.last().unwrap().Cl / beta;
     eprintln!("in-phase {} static {}", r.cl_beta_equivalent, cl_beta);
-    assert!((r.cl_beta_equivalent / cl_beta - 1.0).abs() < 0.01, "{} vs {cl_beta}", r.cl_beta_equivalent);
+    assert!(
+        (r.cl_beta_equivalent / cl_beta - 1.0).abs() < 0.01,
+        "{} vs {cl_beta}",
+        r.cl_beta_equivalent
+    );
 }
 
-/// The describing-function cycle is Eq. 9: with the derivative set of docs/theory.md §4.1
-/// (C_lβ = −0.10, C_lp0 = 0.05, C_lpβ = −0.30, C_lpp = −1.0 at α = 30°, the 80° delta rig with
-/// the fixture's S = 0.17633 ft², b = 0.35265 ft, I_xx = 2.7e-4 slug ft², 50 ft/s, sea level)
-/// it must give Eq. 9's A = 0.6159798 rad and Eq. 7's Ω = 5.849352 rad/s, to the 7 digits the
-/// closed form is quoted with (fixtures/delta80_derivatives.toml and docs/validation/core.md).
+/// The describing-function cycle is Eq. 9. Restated dimensionally (docs/theory.md §2.1:
+/// L_β = q̄Sb C_lβ/I_xx, L_p0 = q̄Sb C_lp0 (b/2V)/I_xx, L_pβ likewise, L_pp = q̄Sb C_lpp (b/2V)²/I_xx;
+/// Ω² = −L_β sin α, A = −L_p0 / (4/3π L_pβ sin α + 8/3π L_pp Ω)), the two unit paths must agree to
+/// round-off; with the derivative set of docs/theory.md §4.1 on the 80° delta rig (c_r = 1 ft,
+/// S = tan 10° ft², b = 2 tan 10° ft, I_xx = 2.7e-4 slug ft², 50 ft/s, ρ = 0.002377) both must also
+/// give the printed A = 0.61598 rad and Ω = 5.8493 rad/s to their 5 digits.
 #[test]
 fn first_order_cycle_is_eq9() {
     use wingrock_unsteady::RollInertia;
-    let (s, b) = (0.17633, 0.35265);
-    let c1 = RollInertia::from_dimensional(0.002377, 50.0, 2.7e-4, 0.0, s, b, 1.0).unwrap().c1;
+    let t10 = 10f64.to_radians().tan();
+    let (s, b, ixx, v, rho) = (t10, 2.0 * t10, 2.7e-4, 50.0, 0.002377);
+    let (cb, c0, cpb, cpp, alpha) = (-0.10, 0.05, -0.30, -1.0, 30f64.to_radians());
+    let c1 = RollInertia::from_dimensional(rho, v, ixx, 0.0, s, b, 1.0).unwrap().c1;
     let id = wingrock_unsteady::IdentifiedDerivatives {
-        cl_beta: -0.10,
-        cl_p0: 0.05,
-        cl_pbeta: -0.30,
-        cl_pp: -1.0,
+        cl_beta: cb,
+        cl_p0: c0,
+        cl_pbeta: cpb,
+        cl_pp: cpp,
         damping_residual: 0.0,
         stiffness_residual: 0.0,
         design: Vec::new(),
     };
-    let cyc = id.first_order_cycle(c1, 30f64.to_radians(), b).unwrap();
-    let a = cyc.amplitude.unwrap();
-    assert!((a / 0.6159798 - 1.0).abs() < 2e-7, "A = {a}");
-    // Omega' = Omega c_r / V with c_r = 1 ft, V = 50 ft/s
-    assert!((cyc.omega * 50.0 / 5.849352 - 1.0).abs() < 2e-7, "Omega = {}", cyc.omega * 50.0);
+    let cyc = id.first_order_cycle(c1, alpha, b).unwrap();
+    let (a, omega) = (cyc.amplitude.unwrap(), cyc.omega * v); // Ω' c_r/V -> rad/s with c_r = 1 ft
+    let qsb = 0.5 * rho * v * v * s * b / ixx;
+    let h = b / (2.0 * v);
+    let (lb, lp0, lpb, lpp) = (qsb * cb, qsb * c0 * h, qsb * cpb * h, qsb * cpp * h * h);
+    let om = (-lb * alpha.sin()).sqrt();
+    let pi = std::f64::consts::PI;
+    let a9 = -lp0 / (4.0 / (3.0 * pi) * lpb * alpha.sin() + 8.0 / (3.0 * pi) * lpp * om);
+    assert!((a / a9 - 1.0).abs() < 1e-12, "A = {a} vs Eq. 9 {a9}");
+    assert!((omega / om - 1.0).abs() < 1e-12, "Omega = {omega} vs {om}");
+    assert!(
+        (a - 0.61598).abs() < 5e-6 && (omega - 5.8493).abs() < 5e-5,
+        "A = {a}, Omega = {omega}"
+    );
     assert!(cyc.stable);
 }
