@@ -284,7 +284,7 @@ fn main() -> R<()> {
         "unsteady_wagner.svg",
         &svg("Sudden start: C_L(t)/C_L(end)", "s = 2Vt/c", "C_L / C_L(end)", &ser),
     )?;
-    let _ = writeln!(md, "\n![sudden start](figures/unsteady_wagner.svg)\n");
+    let _ = writeln!(md, "\n![sudden start](../figures/unsteady_wagner.svg)\n");
 
     // 3. C_L(alpha) with separation against TN D-3767
     let _ = writeln!(
@@ -358,7 +358,7 @@ fn main() -> R<()> {
             &refs,
         ),
     )?;
-    let _ = writeln!(md, "![C_L(alpha)](figures/unsteady_cl_alpha.svg)\n");
+    let _ = writeln!(md, "![C_L(alpha)](../figures/unsteady_cl_alpha.svg)\n");
 
     // 4. rear view of the sheet
     let g80 = delta(80.0)?;
@@ -410,7 +410,7 @@ fn main() -> R<()> {
     )?;
     let _ = writeln!(
         md,
-        "### 4. The shed sheet\n\n80° delta at α = 20°, t = 8 c_r/V after an impulsive start, default settings. The leading-edge sheet leaves the edge along the wing, lifts off inboard and rolls up over each half of the wing.\n\n![rear view](figures/unsteady_rear_view.svg)\n![top view](figures/unsteady_top_view.svg)\n"
+        "### 4. The shed sheet\n\n80° delta at α = 20°, t = 8 c_r/V after an impulsive start, default settings. The leading-edge sheet leaves the edge along the wing, lifts off inboard and rolls up over each half of the wing.\n\n![rear view](../figures/unsteady_rear_view.svg)\n![top view](../figures/unsteady_top_view.svg)\n"
     );
 
     // 5. forced roll
