@@ -117,7 +117,7 @@ pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives
     };
     let d = det(&m);
     let scale = m[0][0] * m[1][1] * m[2][2];
-    if !(d.abs() > 1e-12 * scale.abs()) || !d.is_finite() {
+    if !d.is_finite() || d.abs() <= 1e-12 * scale.abs() {
         return Err(UnsteadyError::InvalidInput {
             field: "identification design",
             value: d,
@@ -179,7 +179,7 @@ impl IdentifiedDerivatives {
     /// A = \frac{-C_{l_{p0}}}{\frac{4}{3\pi}C_{l_{p\beta}}\sin\alpha + \frac{8}{3\pi}C_{l_{pp}}k}$$
     pub fn first_order_cycle(&self, c1: f64, alpha: f64, b_over_cr: f64) -> Option<FirstOrderCycle> {
         let w2 = -c1 * self.cl_beta * alpha.sin();
-        if !(w2.is_finite() && w2 > 0.0) {
+        if !w2.is_finite() || w2 <= 0.0 {
             return None;
         }
         let omega = w2.sqrt();
