@@ -294,6 +294,29 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 t0.elapsed()
             );
         }
+        "stepcost" => {
+            let opts = UnsteadyOptions {
+                time_step: 0.0625,
+                wake_length: 3.0,
+                ..Default::default()
+            };
+            let ul = UnsteadyLattice::new(
+                &delta,
+                &LatticeSpec::new(8, 8, Spacing::Uniform),
+                20f64.to_radians(),
+                opts,
+            )?;
+            let m = Motion::Impulsive { beta: 0.0 };
+            let mut march = ul.begin(&m)?;
+            for _ in 0..48 {
+                ul.step(&mut march, &m)?;
+            }
+            let t0 = Instant::now();
+            for _ in 0..50 {
+                ul.step(&mut march, &m)?;
+            }
+            println!("per step {:?} with {} rings", t0.elapsed() / 50, march.wake_rings());
+        }
         _ => {}
     }
     Ok(())

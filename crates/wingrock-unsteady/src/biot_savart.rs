@@ -34,6 +34,39 @@ const INV_4PI: f64 = 0.25 / std::f64::consts::PI;
 /// core is zero, or the segment has zero length).
 const DEN_FLOOR: f64 = 1e-300;
 
+/// Independent partial sums in [`SegmentSet::velocity_at`].
+pub const LANES: usize = 4;
+
+/// One segment's scalar factor $k$ and the cross product $\vec r_1\times\vec r_2$ (the velocity is
+/// $k\,\vec r_1\times\vec r_2/4\pi$).
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn one(p: [f64; 3], ax: f64, ay: f64, az: f64, dx: f64, dy: f64, dz: f64, ct: f64, g: f64) -> (f64, [f64; 3]) {
+    let r1 = [p[0] - ax, p[1] - ay, p[2] - az];
+    let r2 = [r1[0] - dx, r1[1] - dy, r1[2] - dz];
+    let c = [
+        r1[1] * r2[2] - r1[2] * r2[1],
+        r1[2] * r2[0] - r1[0] * r2[2],
+        r1[0] * r2[1] - r1[1] * r2[0],
+    ];
+    let n1 = (r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]).sqrt();
+    let n2 = (r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]).sqrt();
+    let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    // with ct = 0 this is c2 itself; one square root either way keeps the lanes branch-free
+    let den = (c2 * c2 + ct).sqrt();
+    let dot1 = dx * r1[0] + dy * r1[1] + dz * r1[2];
+    let dot2 = dx * r2[0] + dy * r2[1] + dz * r2[2];
+    // r0·(r1/|r1| − r2/|r2|)/den over one division; n1 n2 = 0 only on the line, where c = 0
+    // too: the select keeps the sum finite
+    let q = n1 * n2 * den;
+    let k = if q > DEN_FLOOR {
+        g * (dot1 * n2 - dot2 * n1) / q
+    } else {
+        0.0
+    };
+    (k, c)
+}
+
 /// A set of straight vortex segments with one core radius, as flat arrays.
 #[derive(Debug, Clone, Default)]
 pub struct SegmentSet {
@@ -108,35 +141,45 @@ impl SegmentSet {
     }
 
     /// Velocity induced at `p` by every segment of the set.
+    ///
+    /// The sum runs in [`LANES`] independent partial sums (fixed lanes, so the result does not
+    /// depend on anything but the segment order): that frees the square roots and divisions of
+    /// neighbouring segments from one long dependency chain and lets the compiler use SIMD.
     #[inline]
     pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
-        let (mut u, mut v, mut w) = (0.0, 0.0, 0.0);
         let n = self.gamma.len();
         let (ax, ay, az) = (&self.ax[..n], &self.ay[..n], &self.az[..n]);
         let (dx, dy, dz) = (&self.dx[..n], &self.dy[..n], &self.dz[..n]);
         let (ct, g) = (&self.core_term[..n], &self.gamma[..n]);
-        for i in 0..n {
-            let r1 = [p[0] - ax[i], p[1] - ay[i], p[2] - az[i]];
-            let r2 = [r1[0] - dx[i], r1[1] - dy[i], r1[2] - dz[i]];
-            let c = [
-                r1[1] * r2[2] - r1[2] * r2[1],
-                r1[2] * r2[0] - r1[0] * r2[2],
-                r1[0] * r2[1] - r1[1] * r2[0],
-            ];
-            let n1 = (r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]).sqrt();
-            let n2 = (r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]).sqrt();
-            let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
-            let den = if ct[i] > 0.0 { (c2 * c2 + ct[i]).sqrt() } else { c2 };
-            // n1 or n2 = 0 only on the line, where c = 0 too: the select keeps the sum finite
-            let ok = den > DEN_FLOOR && n1 > 0.0 && n2 > 0.0;
-            let dot1 = dx[i] * r1[0] + dy[i] * r1[1] + dz[i] * r1[2];
-            let dot2 = dx[i] * r2[0] + dy[i] * r2[1] + dz[i] * r2[2];
-            let k = if ok { g[i] * (dot1 / n1 - dot2 / n2) / den } else { 0.0 };
-            u += k * c[0];
-            v += k * c[1];
-            w += k * c[2];
+        let mut acc = [[0.0f64; LANES]; 3];
+        let full = n / LANES * LANES;
+        let mut base = 0;
+        while base < full {
+            let mut k = [0.0; LANES];
+            let mut c = [[0.0; LANES]; 3];
+            for l in 0..LANES {
+                let i = base + l;
+                let (kk, cc) = one(p, ax[i], ay[i], az[i], dx[i], dy[i], dz[i], ct[i], g[i]);
+                k[l] = kk;
+                c[0][l] = cc[0];
+                c[1][l] = cc[1];
+                c[2][l] = cc[2];
+            }
+            for l in 0..LANES {
+                acc[0][l] += k[l] * c[0][l];
+                acc[1][l] += k[l] * c[1][l];
+                acc[2][l] += k[l] * c[2][l];
+            }
+            base += LANES;
         }
-        [INV_4PI * u, INV_4PI * v, INV_4PI * w]
+        for i in full..n {
+            let (kk, cc) = one(p, ax[i], ay[i], az[i], dx[i], dy[i], dz[i], ct[i], g[i]);
+            acc[0][0] += kk * cc[0];
+            acc[1][0] += kk * cc[1];
+            acc[2][0] += kk * cc[2];
+        }
+        let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
+        [INV_4PI * sum(&acc[0]), INV_4PI * sum(&acc[1]), INV_4PI * sum(&acc[2])]
     }
 }
 
