@@ -35,6 +35,9 @@ struct RawCase {
     derivatives: Option<toml::Value>,
     model: Option<toml::Value>,
     vortex_lift: Option<RawVortexLift>,
+    // a sweep case describes a planform too: its sweep tables are named on stderr as unused
+    sweep: Option<toml::Value>,
+    experiment: Option<toml::Value>,
 }
 
 /// `[vortex_lift]`: the average dynamic condition of the report and the effects of the model
@@ -171,6 +174,11 @@ fn alpha_list(field: &str, v: &toml::Value) -> Result<Vec<f64>, String> {
             Err(format!("invalid {field} = []: expected at least one angle of attack"))
         }
         toml::Value::Array(items) => items.iter().map(number).collect(),
+        toml::Value::Table(_) => crate::case::parse_alpha_list(field, v)
+            .map_err(|e| e.0)?
+            .into_iter()
+            .map(|a| angle_deg(field, a))
+            .collect(),
         other => Ok(vec![number(other)?]),
     }
 }
@@ -191,10 +199,20 @@ fn parse(text: &str, default_name: &str, cli_alphas: &[f64]) -> Result<AeroCase,
     let reference = raw.reference.unwrap_or(RawReference { area: None, span: None });
     let geometry = build_geometry(&g, reference.area, reference.span)?;
 
-    let l = raw
-        .lattice
-        .ok_or("missing table [lattice]: expected n_span and n_chord")?;
-    let (spec, wake) = build_lattice(&l)?;
+    // without [lattice], the sweep's default (40 x 24 per semispan, uniform spanwise, cosine
+    // chordwise), so that a sweep case gives the derivatives its sweep used
+    let (spec, wake) = match &raw.lattice {
+        Some(l) => build_lattice(l)?,
+        None => (crate::sweep_case::default_lattice(), wingrock_aero::Wake::BodyX),
+    };
+    for (present, table) in [
+        (raw.sweep.is_some(), "[sweep]"),
+        (raw.experiment.is_some(), "[experiment]"),
+    ] {
+        if present {
+            eprintln!("note: {table} is not used by `wingrock derivatives`");
+        }
+    }
 
     let flight = raw.flight;
     let mach = match flight.as_ref().and_then(|f| f.mach) {

@@ -227,3 +227,15 @@ fn vortex_lift_is_the_default() {
     assert!(!out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("pbar_ave"));
 }
+
+/// A planform sweep case works in `derivatives` as written: no `[lattice]` (the sweep's default
+/// lattice), an α range, and its `[sweep]` table named on stderr as unused rather than refused.
+#[test]
+fn a_sweep_case_gives_its_derivatives() {
+    let o = crate::support::run(&["derivatives", fixture("delta80_sweep.toml").to_str().unwrap(), "--json"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    // alpha_deg = { from = 15.0, to = 45.0, step = 1.0 }: 31 angles
+    assert_eq!(v.as_array().unwrap().len(), 31);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("[sweep] is not used"));
+}
