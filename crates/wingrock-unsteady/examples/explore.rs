@@ -173,7 +173,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 MomentReference::new(0.6, 0.0, 0.0)?,
                 ReferenceOverrides::default(),
             )?;
-            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let chord = if env("COSINE", 0.0) > 0.5 {
+                Spacing::Cosine
+            } else {
+                Spacing::Uniform
+            };
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform).with_spacing(Spacing::Uniform, chord);
             let a = env("ALPHA", 20.0).to_radians();
             let opts = UnsteadyOptions {
                 time_step: env("DT", 0.125),
