@@ -529,5 +529,14 @@ pub fn validate(write: Option<&Path>, check: Option<&Path>) -> Result<String, St
         print!("{generated}");
         return Err("a validation check failed (marked FAIL in the table above)".into());
     }
-    Ok(generated)
+    // one verdict line after the table: what was checked and that it held
+    let verdict = match (write, check) {
+        (_, Some(path)) => format!(
+            "\nverdict: every asserted check passed, and {} is up to date\n",
+            path.display()
+        ),
+        (Some(path), None) => format!("\nverdict: every asserted check passed; wrote {}\n", path.display()),
+        (None, None) => "\nverdict: every asserted check passed\n".to_string(),
+    };
+    Ok(generated + &verdict)
 }

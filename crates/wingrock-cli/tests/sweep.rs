@@ -174,6 +174,9 @@ fn validate_passes_and_the_doc_is_generated_from_it() {
     let doc = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/validation.md");
     let out = run(&["validate", "--check", doc.to_str().unwrap()]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    // and says so in one verdict line
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.trim_end().ends_with("is up to date"), "{text}");
 }
 
 #[test]
