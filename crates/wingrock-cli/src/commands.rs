@@ -8,16 +8,14 @@ use wingrock_dynamics::{
     Eq5Roll, LimitCycleMeasurement, STIFF_STEPS_MAX, SimOptions, StopReason, ThreeDof, Verdict, simulate_3dof,
     simulate_roll,
 };
-use wingrock_solver::{Dof, LimitCycle, Method, Outcome, PredictOptions, predict as solve};
+use wingrock_solver::{Dof, LimitCycle, Outcome, PredictOptions, predict as solve};
 
 fn method_label(cf: &CaseFile, cl0: f64) -> &'static str {
-    match (cf.dof, cf.method) {
-        // Eq. 9 needs a symmetric cycle; with C_l0 != 0 the solver averages by quadrature.
-        (DofChoice::One, _) if cl0 == 0.0 => "closed-form",
-        (DofChoice::One, _) => "averaging",
-        (DofChoice::Three, Method::Paper) => "paper",
-        (DofChoice::Three, Method::HarmonicBalance) => "harmonic-balance",
-    }
+    let dof = match cf.dof {
+        DofChoice::One => Dof::One,
+        DofChoice::Three => Dof::Three,
+    };
+    crate::sweep_cmd::method_label(dof, cf.method, cf.kinematics, cl0)
 }
 
 pub(crate) fn cycle_record(c: &LimitCycle, three_dof: bool) -> CycleRecord {

@@ -67,7 +67,9 @@ pub struct SweepRecord {
     pub linear: LinearRecord,
 }
 
-fn method_label(dof: Dof, method: Method, kinematics: Kinematics, cl0: f64) -> &'static str {
+/// The method the solver uses for a case: Eq. 9 in closed form needs a symmetric cycle (C_l0 = 0)
+/// and the paper's kinematics; otherwise the 1-DOF cycle comes from quadrature averaging.
+pub(crate) fn method_label(dof: Dof, method: Method, kinematics: Kinematics, cl0: f64) -> &'static str {
     match (dof, method) {
         (Dof::One, _) if cl0 == 0.0 && kinematics == Kinematics::Paper => "closed-form",
         (Dof::One, _) => "averaging",

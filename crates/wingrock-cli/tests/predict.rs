@@ -111,3 +111,15 @@ fn three_dof_fixture_reports_g_and_h() {
         }
     }
 }
+
+/// With exact kinematics the 1-DOF cycle is found by quadrature averaging, not by Eq. 9's closed
+/// form, and the JSON says so.
+#[test]
+fn exact_kinematics_reports_averaging() {
+    let text = std::fs::read_to_string(crate::support::fixture("delta80_derivatives.toml"))
+        .unwrap()
+        .replace("dof = 1", "dof = 1\nkinematics = \"exact\"");
+    let path = crate::support::temp_case("exact_kinematics", &text);
+    let v = crate::support::run_json(&["predict", path.to_str().unwrap(), "--json"]);
+    assert_eq!(v[0]["method"], "averaging");
+}
