@@ -223,6 +223,49 @@ struct ResultsFile<'a> {
     points: &'a [SweepRecord],
     #[serde(skip_serializing_if = "Option::is_none")]
     experiment: Option<ExperimentRecord<'a>>,
+    /// Requested cycle-detail α (`sweep.loops_alpha_deg`) that got no plots, with the reason.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    missing_details: Vec<MissingDetail>,
+}
+
+#[derive(Serialize)]
+struct MissingDetail {
+    configuration: String,
+    alpha_deg: f64,
+    reason: &'static str,
+}
+
+/// The requested detail α of each series that has no detail: no converged limit cycle there, or
+/// no swept α within the match tolerance.
+fn missing_details(case: &SweepCase, r: &SweepResult) -> Vec<MissingDetail> {
+    let wingrock_sweep::DetailSelection::Alphas(list) = &case.spec.options.details else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (k, conf) in r.configurations.iter().enumerate() {
+        for &a in list {
+            let done = r
+                .details
+                .iter()
+                .any(|d| d.configuration == k && (d.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
+            if !done {
+                let swept = r
+                    .points
+                    .iter()
+                    .any(|p| p.configuration == k && (p.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
+                out.push(MissingDetail {
+                    configuration: conf.name.clone(),
+                    alpha_deg: a.to_degrees(),
+                    reason: if swept {
+                        "no converged limit cycle at this alpha, so no loop, history or phase plot"
+                    } else {
+                        "this alpha is not among the swept ones"
+                    },
+                });
+            }
+        }
+    }
+    out
 }
 
 #[derive(Serialize)]
@@ -551,7 +594,14 @@ fn write_outputs(dir: &Path, case: &SweepCase, r: &SweepResult, records: &[Sweep
             amplitude_deg: e.amplitude_deg.as_deref(),
             period_s: e.period_s.as_deref(),
         }),
+        missing_details: missing_details(case, r),
     };
+    for m in &file.missing_details {
+        eprintln!(
+            "note: {}: loops_alpha_deg {}: {}",
+            m.configuration, m.alpha_deg, m.reason
+        );
+    }
     let json = serde_json::to_string_pretty(&file).map_err(|e| e.to_string())? + "\n";
     write(dir, "results.json", &json)?;
     let mut used = std::collections::HashSet::new();

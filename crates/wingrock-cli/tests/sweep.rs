@@ -206,3 +206,26 @@ fn contract_case_edits_still_sweep() {
     let alphas: Vec<f64> = v.as_array().unwrap().iter().map(|r| num(r, "alpha_deg")).collect();
     assert_eq!(alphas, [20.0, 25.0, 30.0]);
 }
+
+/// A requested loop α without a cycle is said on stderr and recorded in results.json, instead of
+/// a plot silently missing: the 80° geometry sweep has no cycle at its requested 27° and 32°.
+#[test]
+fn missing_loops_are_reported() {
+    let dir = std::env::temp_dir().join(format!("wingrock_missing_loops_{}", std::process::id()));
+    let out = run(&[
+        "sweep",
+        fixture("delta80_sweep.toml").to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("loops_alpha_deg 27") && err.contains("loops_alpha_deg 32"),
+        "{err}"
+    );
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    assert_eq!(v["missing_details"].as_array().map(|a| a.len()), Some(2));
+    let _ = std::fs::remove_dir_all(dir);
+}
