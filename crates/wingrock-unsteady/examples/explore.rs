@@ -74,7 +74,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         "sep" => {
             let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
-            let delta = Geometry::new(Wing::delta((4.0f64).atan(), 1.0)?, None, MomentReference::new(0.6, 0.0, 0.0)?, ReferenceOverrides::default())?;
+            let delta = Geometry::new(
+                Wing::delta((4.0f64).atan(), 1.0)?,
+                None,
+                MomentReference::new(0.6, 0.0, 0.0)?,
+                ReferenceOverrides::default(),
+            )?;
             for adeg in [10.09f64, 20.53] {
                 let a = adeg.to_radians();
                 let opts = UnsteadyOptions {
