@@ -389,7 +389,7 @@ pub fn unsteady(
     out_dir: Option<&Path>,
     json: bool,
 ) -> Result<String, String> {
-    let text = read_case(case)?;
+    let text = crate::case::read_case_text(case).map_err(|e| e.0)?;
     let setup = parse(&text, motion, alpha_deg).map_err(|e| format!("{}: {e}", case.display()))?;
     for n in &setup.notes {
         eprintln!("{n}");
@@ -429,26 +429,6 @@ pub fn unsteady(
             .map_err(|e| format!("json: {e}"));
     }
     Ok(summary(&setup, &out))
-}
-
-/// Case files are small; a cap keeps `wingrock unsteady /dev/urandom` from reading forever.
-const MAX_CASE_BYTES: u64 = 1 << 20;
-
-fn read_case(path: &Path) -> Result<String, String> {
-    use std::io::Read;
-    let f = std::fs::File::open(path).map_err(|e| format!("cannot read case file {}: {e}", path.display()))?;
-    let mut buf = Vec::new();
-    f.take(MAX_CASE_BYTES + 1)
-        .read_to_end(&mut buf)
-        .map_err(|e| format!("cannot read case file {}: {e}", path.display()))?;
-    if buf.len() as u64 > MAX_CASE_BYTES {
-        return Err(format!(
-            "{}: case file larger than {} bytes: expected a TOML case",
-            path.display(),
-            MAX_CASE_BYTES
-        ));
-    }
-    String::from_utf8(buf).map_err(|_| format!("{}: not UTF-8 text: expected a TOML case", path.display()))
 }
 
 fn summary(s: &Setup, out: &RunOutcome) -> String {
