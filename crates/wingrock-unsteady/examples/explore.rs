@@ -39,12 +39,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 );
                 let fw = std::env::var("FREE").map(|v| v != "0").unwrap_or(true);
                 let cf: f64 = std::env::var("CF").ok().and_then(|v| v.parse().ok()).unwrap_or(0.25);
+                let kutta = match std::env::var("KUTTA").ok().as_deref() {
+                    Some("1") => Kutta::Implicit,
+                    Some("2") => Kutta::ImplicitTrailingEdge,
+                    _ => Kutta::Explicit,
+                };
                 let opts = UnsteadyOptions {
                     leading_edge_separation: false,
                     time_step: 0.125,
                     wake_length: 8.0,
                     free_wake: fw,
                     core_fraction: cf,
+                    kutta,
                     ..Default::default()
                 };
                 let ul = UnsteadyLattice::new(g, &spec, a, opts)?;
