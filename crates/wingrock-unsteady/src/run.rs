@@ -147,6 +147,11 @@ pub struct UnsteadyLattice {
     /// Bound-induced normal velocity at segment midpoints per unit ring circulation,
     /// row-major `n_seg x n_ring` (the planar lattice induces only $w$ in its own plane).
     bound_w: Vec<f64>,
+    /// The influence matrix factored once, with its four unit solutions and their normal wash at
+    /// the segment midpoints: every step uses them unless a newest wake ring is implicit.
+    lu: PartialPivLu<f64>,
+    unit: [Vec<f64>; 4],
+    unit_w: [Vec<f64>; 4],
     options: UnsteadyOptions,
     core: f64,
     alpha: f64,
@@ -172,10 +177,11 @@ struct Frozen {
     /// Bound circulation from the explicit wake, and the four unit solutions, all with the
     /// newest wake rings tied to their edge rings.
     gamma_w: Vec<f64>,
-    unit: [Vec<f64>; 4],
-    /// Bound-induced normal velocity at the segment midpoints of `gamma_w` and of each unit.
+    /// The unit solutions and their midpoint normal wash of this step's refactored matrix
+    /// (implicit Kutta only; otherwise the lattice's own).
+    units: Option<([Vec<f64>; 4], [Vec<f64>; 4])>,
+    /// Bound-induced normal velocity at the segment midpoints of `gamma_w`.
     w_w: Vec<f64>,
-    unit_w: [Vec<f64>; 4],
     /// Velocity of the explicit wake (all rings but the newest) at the segment midpoints.
     u_mid: Vec<[f64; 3]>,
     /// The edge ring whose circulation each newest wake ring carries, and the newest ring's
@@ -225,7 +231,7 @@ impl UnsteadyLattice {
         let (yr, zr) = (lattice.moment_ref[1], lattice.moment_ref[2]);
         let nrm = &lattice.normal;
         let cp = &lattice.control;
-        let unit_rhs = [
+        let unit_rhs: [Vec<f64>; 4] = [
             (0..n).map(|i| -nrm[i][0]).collect(),
             (0..n).map(|i| -nrm[i][1]).collect(),
             (0..n).map(|i| -nrm[i][2]).collect(),
@@ -234,8 +240,17 @@ impl UnsteadyLattice {
                 .map(|i| -(-(cp[i][2] - zr) * nrm[i][1] + (cp[i][1] - yr) * nrm[i][2]))
                 .collect(),
         ];
+        let lu = aic.partial_piv_lu();
+        let b = Mat::<f64>::from_fn(n, 4, |i, k| unit_rhs[k][i]);
+        let x = lu.solve(&b);
+        let col = |k: usize| -> Vec<f64> { (0..n).map(|i| x[(i, k)]).collect() };
+        let unit = [col(0), col(1), col(2), col(3)];
+        let unit_w = unit.each_ref().map(|u| bound_matvec(&bound_w, u, segments.len()));
         let core = options.core_fraction * lattice.panel_size;
         Ok(Self {
+            lu,
+            unit,
+            unit_w,
             lattice,
             segments,
             mid,
@@ -319,7 +334,7 @@ impl UnsteadyLattice {
     /// The bound circulation for a roll state against a frozen wake solution.
     fn gamma_of(&self, frozen: &Frozen, vb: [f64; 3], p: f64, out: &mut [f64]) {
         let c = [vb[0], vb[1], vb[2], p];
-        let (g, u) = (&frozen.gamma_w, &frozen.unit);
+        let (g, u) = (&frozen.gamma_w, frozen.units.as_ref().map_or(&self.unit, |(u, _)| u));
         for (i, o) in out.iter_mut().enumerate() {
             *o = g[i] + c[0] * u[0][i] + c[1] * u[1][i] + c[2] * u[2][i] + c[3] * u[3][i];
         }
@@ -353,7 +368,7 @@ impl UnsteadyLattice {
                 continue;
             }
             let mp = self.mid[s];
-            let uw = &frozen.unit_w;
+            let uw = frozen.units.as_ref().map_or(&self.unit_w, |(_, w)| w);
             let w_b = frozen.w_w[s] + c[0] * uw[0][s] + c[1] * uw[1][s] + c[2] * uw[2][s] + c[3] * uw[3][s];
             let mut u = frozen.u_mid[s];
             let ns = self.segments.len();
@@ -519,7 +534,8 @@ impl UnsteadyLattice {
         let n = l.len();
         let ns = self.segments.len();
         let guard = l.guard.iter().copied().fold(f64::INFINITY, f64::min);
-        let mut aic = self.aic.clone();
+        let any_implicit = st.sheets.iter().any(|sh| self.implicit(sh.kind));
+        let mut aic = if any_implicit { self.aic.clone() } else { Mat::new() };
         let mut newest_ring = Vec::new();
         let mut newest_mid = Vec::new();
         let mut unit_set = SegmentSet::new(0.0);
@@ -558,25 +574,20 @@ impl UnsteadyLattice {
                 }));
             }
         }
-        let lu: PartialPivLu<f64> = aic.partial_piv_lu();
-        let b = Mat::<f64>::from_fn(n, 5, |i, k| {
-            if k == 0 {
-                -dot(u_cp[i], l.normal[i])
-            } else {
-                self.unit_rhs[k - 1][i]
-            }
-        });
-        let x = lu.solve(&b);
-        let col = |k: usize| -> Vec<f64> { (0..n).map(|i| x[(i, k)]).collect() };
-        let gamma_w = col(0);
-        let unit = [col(1), col(2), col(3), col(4)];
-        let matvec = |g: &[f64]| -> Vec<f64> {
-            (0..ns)
-                .map(|s| self.bound_w[s * n..(s + 1) * n].iter().zip(g).map(|(a, b)| a * b).sum())
-                .collect()
+        let rhs_w = |i: usize| -dot(u_cp[i], l.normal[i]);
+        let (gamma_w, units) = if any_implicit {
+            let lu: PartialPivLu<f64> = aic.partial_piv_lu();
+            let b = Mat::<f64>::from_fn(n, 5, |i, k| if k == 0 { rhs_w(i) } else { self.unit_rhs[k - 1][i] });
+            let x = lu.solve(&b);
+            let col = |k: usize| -> Vec<f64> { (0..n).map(|i| x[(i, k)]).collect() };
+            let unit = [col(1), col(2), col(3), col(4)];
+            let unit_w = unit.each_ref().map(|u| bound_matvec(&self.bound_w, u, ns));
+            (col(0), Some((unit, unit_w)))
+        } else {
+            let x = self.lu.solve(&Mat::<f64>::from_fn(n, 1, |i, _| rhs_w(i)));
+            ((0..n).map(|i| x[(i, 0)]).collect(), None)
         };
-        let w_w = matvec(&gamma_w);
-        let unit_w = [matvec(&unit[0]), matvec(&unit[1]), matvec(&unit[2]), matvec(&unit[3])];
+        let w_w = bound_matvec(&self.bound_w, &gamma_w, ns);
         let (nr, nc) = l.shape();
         let mut shedding = vec![false; self.segments.len()];
         for sh in &st.sheets {
@@ -591,9 +602,8 @@ impl UnsteadyLattice {
         }
         Ok(Frozen {
             gamma_w,
-            unit,
+            units,
             w_w,
-            unit_w,
             u_mid,
             newest_ring,
             newest_mid,
@@ -976,6 +986,15 @@ impl Scratch {
             targets: Vec::new(),
         }
     }
+}
+
+/// The bound lattice's normal wash at the segment midpoints of a circulation `g`
+/// (`bound_w` is row-major `n_seg x n_ring`).
+fn bound_matvec(bound_w: &[f64], g: &[f64], n_seg: usize) -> Vec<f64> {
+    let n = g.len();
+    (0..n_seg)
+        .map(|s| bound_w[s * n..(s + 1) * n].iter().zip(g).map(|(a, b)| a * b).sum())
+        .collect()
 }
 
 /// Velocity at `p` induced by a unit ring with nodes `q` (circulation order) and a guard core.
