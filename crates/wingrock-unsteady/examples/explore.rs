@@ -8,15 +8,25 @@ use wingrock_aero::{
 };
 use wingrock_unsteady::*;
 
-fn main() -> Result<(), Box<dyn std::error::Error>> {
-    let args: Vec<String> = std::env::args().collect();
-    let which = args.get(1).map(|s| s.as_str()).unwrap_or("steady");
-    let delta = Geometry::new(
-        Wing::delta(80f64.to_radians(), 1.0)?,
+/// A flat delta of leading-edge sweep `sweep_rad`, root chord 1, moment reference 0.6 c_r.
+fn delta_wing(sweep_rad: f64) -> Result<Geometry, Box<dyn std::error::Error>> {
+    Ok(Geometry::new(
+        Wing::delta(sweep_rad, 1.0)?,
         None,
         MomentReference::new(0.6, 0.0, 0.0)?,
         ReferenceOverrides::default(),
-    )?;
+    )?)
+}
+
+/// A number from the environment variable `k`, or `d`.
+fn env(k: &str, d: f64) -> f64 {
+    std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().collect();
+    let which = args.get(1).map(|s| s.as_str()).unwrap_or("steady");
+    let delta = delta_wing(80f64.to_radians())?;
     let rect = Geometry::new(
         Wing::trapezoid_from_aspect_ratio(4.0, 1.0, 1.0, 0.0)?,
         None,
@@ -80,12 +90,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         }
         "sep" => {
             let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
-            let delta = Geometry::new(
-                Wing::delta((4.0f64).atan(), 1.0)?,
-                None,
-                MomentReference::new(0.6, 0.0, 0.0)?,
-                ReferenceOverrides::default(),
-            )?;
+            let delta = delta_wing((4.0f64).atan())?;
             for adeg in [10.09f64, 20.53] {
                 let a = adeg.to_radians();
                 let opts = UnsteadyOptions {
@@ -131,15 +136,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             println!("{}", serde_json::to_string(&out.wake).unwrap());
         }
         "free" => {
-            let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let n = env("N", 8.0) as usize;
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(
-                Wing::delta(sweep.to_radians(), 1.0)?,
-                None,
-                MomentReference::new(0.6, 0.0, 0.0)?,
-                ReferenceOverrides::default(),
-            )?;
+            let g = delta_wing(sweep.to_radians())?;
             let spec = LatticeSpec::new(n, n, Spacing::Uniform);
             let a = env("ALPHA", 30.0).to_radians();
             let opts = UnsteadyOptions {
@@ -176,15 +175,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             );
         }
         "forced" => {
-            let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let n = env("N", 8.0) as usize;
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(
-                Wing::delta(sweep.to_radians(), 1.0)?,
-                None,
-                MomentReference::new(0.6, 0.0, 0.0)?,
-                ReferenceOverrides::default(),
-            )?;
+            let g = delta_wing(sweep.to_radians())?;
             let chord = if env("COSINE", 0.0) > 0.5 {
                 Spacing::Cosine
             } else {
@@ -280,14 +273,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         "identify" => {
-            let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
             let sweep = env("SWEEP", 80.0);
-            let g = Geometry::new(
-                Wing::delta(sweep.to_radians(), 1.0)?,
-                None,
-                MomentReference::new(0.6, 0.0, 0.0)?,
-                ReferenceOverrides::default(),
-            )?;
+            let g = delta_wing(sweep.to_radians())?;
             let spec = LatticeSpec::new(env("N", 8.0) as usize, env("N", 8.0) as usize, Spacing::Uniform);
             let a = env("ALPHA", 25.0).to_radians();
             let opts = UnsteadyOptions {

@@ -160,18 +160,16 @@ fn forced(lattice: &UnsteadyLattice, k: f64, amp_deg: f64, cycles: usize) -> R<(
         hold + cycles as f64 * period,
         None,
     )?;
-    let h = &out.history;
-    let (mut ss, mut cs, mut n) = (0.0, 0.0, 0usize);
-    for i in 0..h.time.len() {
-        let tau = h.time[i] - hold - (cycles - 1) as f64 * period;
-        if (0.0..period).contains(&tau) {
-            let th = omega * tau;
-            ss += h.coefficients[i].Cl * th.sin();
-            cs += h.coefficients[i].Cl * th.cos();
-            n += 1;
-        }
-    }
-    let (cin, cq) = (2.0 * ss / n as f64, 2.0 * cs / n as f64);
+    let samples: Vec<(f64, f64)> = out
+        .history
+        .time
+        .iter()
+        .zip(&out.history.coefficients)
+        .map(|(&t, c)| (t, c.Cl))
+        .collect();
+    // φ = A sin Ωτ over the last cycle: the sine coefficient is in phase with φ, the cosine one
+    // with p
+    let (cq, cin) = wingrock_unsteady::identify::first_harmonic(&samples, hold + (cycles - 1) as f64 * period, omega);
     Ok((cin / amp, cq / (amp * omega * b / 2.0)))
 }
 
