@@ -94,15 +94,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             for adeg in [10.09f64, 20.53] {
                 let a = adeg.to_radians();
                 let opts = UnsteadyOptions {
-                    time_step: 0.0625,
-                    wake_length: 3.0,
+                    time_step: env("DT", 0.0625),
+                    wake_length: env("WL", 3.0),
+                    kutta: match env("KUTTA", 0.0) as i32 {
+                        1 => Kutta::Implicit,
+                        2 => Kutta::ImplicitTrailingEdge,
+                        _ => Kutta::Explicit,
+                    },
                     ..Default::default()
                 };
                 let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
                 let t0 = Instant::now();
-                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 8.0, None);
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, env("DUR", 8.0), None);
                 match out {
                     Ok(out) => {
+                        let h = &out.history;
+                        for i in (0..h.time.len()).step_by(env("EVERY", 8.0) as usize) {
+                            let g = h.coefficients[i].CL;
+                            print!("{:.1}:{:.3} ", h.time[i], g);
+                        }
+                        println!();
+                        let gb = &out.wake.bound_gamma;
+                        println!("mean bound gamma {:.4}", gb.iter().sum::<f64>() / gb.len() as f64);
                         let c = out.history.coefficients.last().unwrap();
                         println!(
                             "alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}",
@@ -297,6 +310,48 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 id.first_order_cycle(c1, a, b_ref),
                 t0.elapsed()
             );
+        }
+        "gmap" => {
+            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
+            let delta = delta_wing((4.0f64).atan())?;
+            let a = env("ALPHA", 10.0).to_radians();
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.0625),
+                wake_length: env("WL", 3.0),
+                ..Default::default()
+            };
+            let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
+            for dur in [0.0625, 0.125, 0.5, 2.0, 8.0] {
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, dur, None)?;
+                let g = &out.wake.bound_gamma;
+                let (nr, nc) = out.wake.bound_shape;
+                println!("t {dur}: CL {:.4}", out.history.coefficients.last().unwrap().CL);
+                for i in 0..nr {
+                    println!(
+                        "  row {i}: {}",
+                        (0..nc)
+                            .map(|j| format!("{:8.4}", g[i * nc + j]))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    );
+                }
+                for sh in &out.wake.sheets {
+                    let n = sh.gamma.len();
+                    for k in [0, 1, n / 2, n - 1] {
+                        if k < n {
+                            println!(
+                                "  {:?} age {k}: {}",
+                                sh.kind,
+                                sh.gamma[k]
+                                    .iter()
+                                    .map(|x| format!("{:8.4}", x))
+                                    .collect::<Vec<_>>()
+                                    .join(" ")
+                            );
+                        }
+                    }
+                }
+            }
         }
         "stepcost" => {
             let opts = UnsteadyOptions {

@@ -291,7 +291,7 @@ fn main() -> R<()> {
     );
     let _ = writeln!(
         md,
-        "Impulsive start, run to t = 8 c_r/V (the lift is steady to 1 % by then), default settings; measured points from `fixtures/polhamus_tnd3767_fig12_cl_vs_alpha.csv` (Polhamus, NASA TN D-3767, 1966, Fig. 12). The goal is 0.05.\n"
+        "Impulsive start, run to t = 8 c_r/V (the lift still rises: +4.6 % at α = 10.09° and +4.5 % at 20.53° from t = 8 to 16 on A = 1, see docs/unsteady.md), default settings; measured points from `fixtures/polhamus_tnd3767_fig12_cl_vs_alpha.csv` (Polhamus, NASA TN D-3767, 1966, Fig. 12). The goal is 0.05.\n"
     );
     let _ = writeln!(
         md,
