@@ -12,7 +12,7 @@ use std::io::IsTerminal;
 use std::path::Path;
 use wingrock_aero::{LatticeSpec, Spacing};
 use wingrock_unsteady::{
-    FarWake, ForcedRoll, FreeRoll, Kutta, Motion, Progress, RollInertia, RunOutcome, RunStatus, SheetKind,
+    Apex, FarWake, ForcedRoll, FreeRoll, Kutta, Motion, Progress, RollInertia, RunOutcome, RunStatus, SheetKind,
     UnsteadyLattice, UnsteadyOptions, separation_default,
 };
 
@@ -72,6 +72,7 @@ struct RawUnsteady {
     core_fraction: Option<f64>,
     far_wake: Option<String>,
     kutta: Option<String>,
+    apex: Option<String>,
     leading_edge_separation: Option<bool>,
     free_wake: Option<bool>,
     max_node_speed: Option<f64>,
@@ -203,6 +204,15 @@ fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Resu
         Some(o) => {
             return Err(format!(
                 "invalid unsteady.far_wake = \"{o}\": expected \"semi-infinite\" or \"truncate\""
+            ));
+        }
+    };
+    options.apex = match u.apex.as_deref() {
+        None | Some("attached") => Apex::Attached,
+        Some("shed") => Apex::Shed,
+        Some(o) => {
+            return Err(format!(
+                "invalid unsteady.apex = \"{o}\": expected \"attached\" or \"shed\""
             ));
         }
     };
@@ -648,6 +658,7 @@ Ixx = 2.7e-4
             ("[unsteady]\ntime_step = -1.0\n", "time_step"),
             ("[unsteady]\nmotion = \"spin\"\n", "motion"),
             ("[unsteady]\nkutta = \"maybe\"\n", "unsteady.kutta"),
+            ("[unsteady]\napex = \"maybe\"\n", "unsteady.apex"),
             ("[unsteady]\nbogus = 1.0\n", "bogus"),
             (
                 "[unsteady]\nreduced_frequency = -0.1\nmotion = \"forced-roll\"\n",

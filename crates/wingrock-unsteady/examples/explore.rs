@@ -18,6 +18,11 @@ fn delta_wing(sweep_rad: f64) -> Result<Geometry, Box<dyn std::error::Error>> {
     )?)
 }
 
+/// The apex rule from `APEX` (1, the default: attached; 0: shed).
+fn apex() -> Apex {
+    if env("APEX", 1.0) > 0.5 { Apex::Attached } else { Apex::Shed }
+}
+
 /// A number from the environment variable `k`, or `d`.
 fn env(k: &str, d: f64) -> f64 {
     std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
@@ -89,9 +94,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         "sep" => {
-            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
-            let delta = delta_wing((4.0f64).atan())?;
-            for adeg in [10.09f64, 20.53] {
+            let n = env("N", 8.0) as usize;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let delta = delta_wing(env("SWEEP", 4.0f64.atan().to_degrees()).to_radians())?;
+            for adeg in [env("A1", 10.09), env("A2", 20.53)] {
                 let a = adeg.to_radians();
                 let opts = UnsteadyOptions {
                     time_step: env("DT", 0.0625),
@@ -101,6 +107,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                         2 => Kutta::ImplicitTrailingEdge,
                         _ => Kutta::Explicit,
                     },
+                    apex: apex(),
                     ..Default::default()
                 };
                 let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
@@ -159,6 +166,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 wake_length: env("WL", 2.0),
                 core_fraction: env("CF", 0.5),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -203,6 +211,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 wake_length: env("WL", 2.0),
                 core_fraction: env("CF", 0.5),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
                 kutta: match env("KUTTA", 0.0) as i32 {
                     1 => Kutta::Implicit,
                     2 => Kutta::ImplicitTrailingEdge,
@@ -293,6 +302,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let opts = UnsteadyOptions {
                 time_step: env("DT", 0.125),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -318,6 +328,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let opts = UnsteadyOptions {
                 time_step: env("DT", 0.0625),
                 wake_length: env("WL", 3.0),
+                apex: apex(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;

@@ -54,7 +54,7 @@ pub use error::UnsteadyError;
 pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives};
 pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
-pub use options::{FarWake, Kutta, UnsteadyOptions, separation_default};
+pub use options::{Apex, FarWake, Kutta, UnsteadyOptions, separation_default};
 pub use ring_lattice::RingLattice;
 pub use run::{
     History, March, Progress, RunOutcome, RunStats, RunStatus, SheetSnapshot, UnsteadyLattice, WakeSnapshot, run,

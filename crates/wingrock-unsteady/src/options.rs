@@ -31,6 +31,21 @@ pub enum Kutta {
     ImplicitTrailingEdge,
 }
 
+/// How the leading-edge sheets meet at the wing root, where the left and right leading edges join
+/// (the apex of a delta).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Apex {
+    /// One sheet from tip to tip, shed from every leading-edge segment, the two at the root
+    /// included. Its material from the root node stays on the plane of symmetry, so the sheet
+    /// bridges the wing between the two vortices.
+    Shed,
+    /// The two leading-edge segments that meet at the root stay bound (attached), and each half of
+    /// the leading edge sheds its own sheet, whose root-side edge is a free vortex line: the left
+    /// and right sheets are separate surfaces, as in the flow over a delta wing.
+    Attached,
+}
+
 /// Numerical settings. Lengths are in root chords $c_r$, times in $c_r/V_\infty$, speeds in
 /// $V_\infty$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -54,6 +69,8 @@ pub struct UnsteadyOptions {
     pub kutta: Kutta,
     /// Shed a sheet from the leading edge (separation at the sharp edge).
     pub leading_edge_separation: bool,
+    /// How the leading-edge sheets meet at the root.
+    pub apex: Apex,
     /// Move wake nodes with the local velocity (force-free wake). `false` convects them with the
     /// freestream and the wing's own motion only (a prescribed wake, for checks).
     pub free_wake: bool,
@@ -79,6 +96,7 @@ impl Default for UnsteadyOptions {
             far_wake: FarWake::SemiInfinite,
             kutta: Kutta::Explicit,
             leading_edge_separation: true,
+            apex: Apex::Attached,
             free_wake: true,
             max_node_speed: 5.0,
             max_wake_rings: 40_000,

@@ -286,12 +286,7 @@ impl UnsteadyLattice {
 
     /// Edge panels that shed (trailing edge, plus leading edge with separation).
     pub fn edge_panels(&self) -> usize {
-        let (_, nc) = self.lattice.shape();
-        if self.options.leading_edge_separation {
-            2 * nc
-        } else {
-            nc
-        }
+        self.new_sheets().iter().map(|s| s.edge_rings.len()).sum()
     }
 
     /// Wake rings the settings will hold once the wake is fully developed.
@@ -311,12 +306,22 @@ impl UnsteadyLattice {
             cores(nr - 1),
         )];
         if self.options.leading_edge_separation {
-            sheets.push(Sheet::new(
-                SheetKind::LeadingEdge,
-                (0..=nc).map(|j| l.node(0, j)).collect(),
-                (0..nc).map(|j| l.ring(0, j)).collect(),
-                cores(0),
-            ));
+            let le = |cols: std::ops::Range<usize>| {
+                Sheet::new(
+                    SheetKind::LeadingEdge,
+                    (cols.start..=cols.end).map(|j| l.node(0, j)).collect(),
+                    cols.clone().map(|j| l.ring(0, j)).collect(),
+                    cols.map(|j| cf * l.area[l.ring(0, j)].sqrt()).collect(),
+                )
+            };
+            let m = nc / 2;
+            if self.options.apex == crate::options::Apex::Attached && nc % 2 == 0 && m >= 2 {
+                // the segments m-1 and m meet at the root node m and stay bound
+                sheets.push(le(0..m - 1));
+                sheets.push(le(m + 1..nc));
+            } else {
+                sheets.push(le(0..nc));
+            }
         }
         sheets
     }
@@ -596,8 +601,8 @@ impl UnsteadyLattice {
                 SheetKind::TrailingEdge => nr,
                 SheetKind::LeadingEdge => 0,
             };
-            for j in 0..nc {
-                shedding[row * nc + j] = true;
+            for &r in &sh.edge_rings {
+                shedding[row * nc + r % nc] = true;
             }
         }
         Ok(Frozen {

@@ -2,7 +2,7 @@
 //! lift it carries raises C_N above the attached value.
 
 use crate::common::{delta80, spec};
-use wingrock_unsteady::{Motion, SheetKind, UnsteadyLattice, UnsteadyOptions};
+use wingrock_unsteady::{Apex, Motion, SheetKind, UnsteadyLattice, UnsteadyOptions};
 
 #[test]
 fn leading_edge_sheet_rolls_up_above_the_wing_and_adds_normal_force() {
@@ -49,4 +49,72 @@ fn leading_edge_sheet_rolls_up_above_the_wing_and_adds_normal_force() {
     let max_z = over.iter().map(|p| p[2]).fold(f64::NEG_INFINITY, f64::max);
     eprintln!("LE sheet over the wing: z in [{min_z}, {max_z}]");
     assert!(max_z > 0.05, "the sheet should leave the surface: max z {max_z}");
+}
+
+/// With the leading-edge segments at the apex attached (the default), the separated flow after an
+/// impulsive start becomes steady. Measured on this case (80° delta, α = 20°, 6 × 6, Δt = 0.125,
+/// wake 2 c_r): C_L approaches its final value exponentially and changes by under 1e-4 relative
+/// from t = 12 to t = 16, while with one sheet through the apex (`Apex::Shed`) the circulation
+/// rises without bound and C_L still grows by 1.5 % over the same interval
+/// (`APEX=0 SWEEP=80 N=6 DT=0.125 WL=2 A1=20 DUR=16 cargo run --release -p wingrock-unsteady
+/// --example explore -- sep`). A bound of 0.5 % separates the two.
+#[test]
+fn separated_flow_with_an_attached_apex_becomes_steady() {
+    let g = delta80();
+    let alpha = 20f64.to_radians();
+    let opts = UnsteadyOptions {
+        time_step: 0.125,
+        wake_length: 2.0,
+        ..Default::default()
+    };
+    assert_eq!(opts.apex, Apex::Attached);
+    let ul = UnsteadyLattice::new(&g, &spec(6), alpha, opts).unwrap();
+    let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 16.0, None).unwrap();
+    let h = &out.history;
+    let at = |t: f64| {
+        let i = h.time.iter().position(|&x| x >= t - 1e-9).unwrap();
+        h.coefficients[i].CL
+    };
+    let (c12, c16) = (at(12.0), at(16.0));
+    eprintln!("CL(12) {c12} CL(16) {c16}");
+    assert!(((c16 - c12) / c16).abs() < 5e-3, "not steady: CL(12) {c12} CL(16) {c16}");
+    // the symmetric flow carries no rolling moment: both halves shed their own sheet, built the
+    // same way, so the moment is round-off of the size of C_N times machine epsilon times the
+    // number of operations summed (about 1e4), i.e. below 1e-10
+    let c = h.coefficients.last().unwrap();
+    assert!(c.Cl.abs() < 1e-10, "C_l at zero sideslip: {}", c.Cl);
+    // the conical feeding sheet: the edge ring circulation (the strength fed into each vortex so
+    // far) grows from the apex to the tip along each half of the leading edge
+    let (_, nc) = out.wake.bound_shape;
+    let g0 = &out.wake.bound_gamma[..nc];
+    for j in nc / 2..nc - 1 {
+        assert!(g0[j + 1] > g0[j], "edge circulation along the right leading edge: {g0:?}");
+    }
+    let le_sheets = out.wake.sheets.iter().filter(|s| s.kind == SheetKind::LeadingEdge).count();
+    assert_eq!(le_sheets, 2, "one sheet per half of the leading edge");
+}
+
+/// One sheet through the apex bridges the wing; its circulation rises uniformly without bound
+/// (the measured cause of the separated results of the `Shed` topology).
+#[test]
+fn a_sheet_through_the_apex_has_a_rising_circulation() {
+    let g = delta80();
+    let alpha = 20f64.to_radians();
+    let opts = UnsteadyOptions {
+        time_step: 0.125,
+        wake_length: 2.0,
+        apex: Apex::Shed,
+        ..Default::default()
+    };
+    let ul = UnsteadyLattice::new(&g, &spec(6), alpha, opts).unwrap();
+    let mean = |t: f64| {
+        let out = ul.run(&Motion::Impulsive { beta: 0.0 }, t, None).unwrap();
+        let gb = &out.wake.bound_gamma;
+        gb.iter().sum::<f64>() / gb.len() as f64
+    };
+    let (m4, m8) = (mean(4.0), mean(8.0));
+    eprintln!("mean ring circulation: t=4 {m4}, t=8 {m8}");
+    // a steady flow would keep it (the attached-apex run of the test above holds 0.23 from t = 8
+    // on); the rise is linear in t, so from t = 4 to 8 it grows by more than a quarter
+    assert!(m8 > 1.25 * m4, "t=4 {m4}, t=8 {m8}");
 }
