@@ -20,7 +20,11 @@ fn delta_wing(sweep_rad: f64) -> Result<Geometry, Box<dyn std::error::Error>> {
 
 /// The apex rule from `APEX` (1, the default: attached; 0: shed).
 fn apex() -> Apex {
-    if env("APEX", 1.0) > 0.5 { Apex::Attached } else { Apex::Shed }
+    if env("APEX", 1.0) > 0.5 {
+        Apex::Attached
+    } else {
+        Apex::Shed
+    }
 }
 
 /// A number from the environment variable `k`, or `d`.
@@ -167,6 +171,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 core_fraction: env("CF", 0.5),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
                 apex: apex(),
+                max_node_speed: env("MAXSPEED", 5.0),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -176,7 +181,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let mut fr = FreeRoll::new(env("PHI0", 5.0).to_radians(), inertia);
             fr.max_time = env("TMAX", 1500.0);
             let t0 = Instant::now();
-            let out = ul.run(&Motion::FreeRoll(fr), 0.0, None)?;
+            // the roll-angle peaks as they happen, so a run that stops still shows its amplitudes
+            let last = std::cell::RefCell::new((0.0f64, 0.0f64, 0.0f64));
+            let obs = |p: Progress| {
+                let mut l = last.borrow_mut();
+                let (phi_1, phi_2, _) = *l;
+                if phi_1.abs() > phi_2.abs() && phi_1.abs() >= p.phi.abs() && phi_1 * phi_2 > 0.0 {
+                    eprint!("{:.0}:{:+.1} ", p.time, phi_1.to_degrees());
+                }
+                *l = (p.phi, phi_1, p.time);
+            };
+            let out = ul.run(&Motion::FreeRoll(fr), 0.0, Some(&obs));
+            eprintln!();
+            let out = out?;
             let h = &out.history;
             let k = h.time.len();
             for i in (0..k).step_by((k / 60).max(1)) {

@@ -1,6 +1,10 @@
 //! Measuring a free-to-roll cycle from the sampled history: extrema, amplitude, period, verdict.
 //!
-//! An extremum is where the roll rate changes sign between two steps; its angle is the larger
+//! An extremum counts once the roll angle has retraced from it by more than a quarter of the
+//! previous swing (peak to peak), and at least by the decay floor: a zig-zag filter. Ripple of the
+//! separated loads (small, fast oscillations of the roll rate about a slow swing, seen at the
+//! coarser time steps) then makes no cycles of its own, while a real swing, even one decaying by
+//! half per cycle, retraces far more than a quarter of the one before. Its angle is the largest
 //! sample in magnitude (with hundreds of steps per period the sampling error of a peak is below
 //! $10^{-4}$ relative). Cycle $k$ has amplitude $A_k = (\phi_{max,k}-\phi_{min,k})/2$ from its
 //! latest maximum and minimum, and period $P_k$ between successive maxima. The motion has settled
@@ -41,7 +45,10 @@ pub(crate) struct CycleTracker {
     tolerance: f64,
     needed: usize,
     floor: f64,
-    prev: Option<(f64, f64, f64)>,
+    /// The running extremum not yet confirmed, and whether the angle is rising toward it.
+    candidate: Option<(f64, f64, bool)>,
+    /// Time and angle where the run started: the first swing is measured from it.
+    start: Option<(f64, f64)>,
     maxima: Vec<(f64, f64)>,
     minima: Vec<(f64, f64)>,
     amplitudes: Vec<f64>,
@@ -55,7 +62,8 @@ impl CycleTracker {
             tolerance,
             needed: needed.max(1),
             floor,
-            prev: None,
+            candidate: None,
+            start: None,
             maxima: Vec::new(),
             minima: Vec::new(),
             amplitudes: Vec::new(),
@@ -64,22 +72,47 @@ impl CycleTracker {
         }
     }
 
-    pub(crate) fn push(&mut self, t: f64, phi: f64, p: f64) -> Verdict {
+    pub(crate) fn push(&mut self, t: f64, phi: f64, _p: f64) -> Verdict {
         if !phi.is_finite() || phi.abs() > std::f64::consts::FRAC_PI_2 {
             return Verdict::Diverged;
         }
+        let (t_start, start) = *self.start.get_or_insert((t, phi));
+        let swing = match (self.maxima.last(), self.minima.last()) {
+            (Some(&(_, hi)), Some(&(_, lo))) => hi - lo,
+            _ => start.abs(),
+        };
+        let retrace = (0.25 * swing).max(self.floor);
         let mut verdict = Verdict::Running;
-        if let Some((t0, phi0, p0)) = self.prev {
-            if p0 > 0.0 && p <= 0.0 {
-                let (tm, pm) = if phi >= phi0 { (t, phi) } else { (t0, phi0) };
-                self.maxima.push((tm, pm));
-                verdict = self.close_cycle();
-            } else if p0 < 0.0 && p >= 0.0 {
-                let (tm, pm) = if phi <= phi0 { (t, phi) } else { (t0, phi0) };
-                self.minima.push((tm, pm));
+        match self.candidate {
+            None => {
+                // the first sample: the direction is not known until the angle has moved by a retrace
+                if (phi - start).abs() > retrace {
+                    let rising = phi > start;
+                    if rising {
+                        self.minima.push((t_start, start));
+                    } else {
+                        self.maxima.push((t_start, start));
+                    }
+                    self.candidate = Some((t, phi, rising));
+                }
+            }
+            Some((tc, pc, rising)) => {
+                if rising {
+                    if phi >= pc {
+                        self.candidate = Some((t, phi, true));
+                    } else if pc - phi > retrace {
+                        self.maxima.push((tc, pc));
+                        verdict = self.close_cycle();
+                        self.candidate = Some((t, phi, false));
+                    }
+                } else if phi <= pc {
+                    self.candidate = Some((t, phi, false));
+                } else if phi - pc > retrace {
+                    self.minima.push((tc, pc));
+                    self.candidate = Some((t, phi, true));
+                }
             }
         }
-        self.prev = Some((t, phi, p));
         verdict
     }
 
@@ -136,5 +169,66 @@ impl CycleTracker {
             amplitude_change: rel(&self.amplitudes),
             period_change: rel(&self.periods),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Feed φ(t) sampled at `dt` until a verdict other than `Running`, or `t_end`.
+    fn track(f: impl Fn(f64) -> f64, dt: f64, t_end: f64) -> (Verdict, CycleTracker) {
+        let mut tr = CycleTracker::new(0.005, 3, 0.05f64.to_radians());
+        let mut t = 0.0;
+        while t <= t_end {
+            let v = tr.push(t, f(t), 0.0);
+            if v != Verdict::Running {
+                return (v, tr);
+            }
+            t += dt;
+        }
+        (Verdict::Running, tr)
+    }
+
+    /// A steady swing of 20° and period 40 with a 0.3° ripple of period 2.5 on top (the kind seen
+    /// in separated free-roll runs at Δt = 0.125): one cycle per swing, the swing's period, and the
+    /// amplitude within the ripple's 0.3°.
+    #[test]
+    fn ripple_makes_no_cycles_of_its_own() {
+        let w = 2.0 * std::f64::consts::PI / 40.0;
+        let f = |t: f64| {
+            (20f64.to_radians()) * (w * t).cos() + 0.3f64.to_radians() * (2.0 * std::f64::consts::PI * t / 2.5).sin()
+        };
+        let (v, tr) = track(f, 0.0625, 2000.0);
+        let m = tr.measurement().unwrap();
+        assert_eq!(v, Verdict::Settled, "{m:?}");
+        assert!((m.period - 40.0).abs() < 0.5, "period {}", m.period);
+        assert!(
+            (m.amplitude.to_degrees() - 20.0).abs() < 0.31,
+            "amplitude {}",
+            m.amplitude.to_degrees()
+        );
+    }
+
+    /// A release at 5° that only jitters by ±0.3° about it never completes a cycle.
+    #[test]
+    fn jitter_about_the_release_is_not_a_cycle() {
+        let f = |t: f64| 5f64.to_radians() + 0.3f64.to_radians() * (2.0 * std::f64::consts::PI * t / 2.5).sin();
+        let (v, tr) = track(f, 0.0625, 200.0);
+        assert_eq!(v, Verdict::Running);
+        assert!(tr.measurement().is_none());
+    }
+
+    /// A swing that halves every cycle is still measured cycle by cycle, and decays.
+    #[test]
+    fn a_fast_decay_is_measured_and_decays() {
+        let w = 2.0 * std::f64::consts::PI / 40.0;
+        let f = |t: f64| 5f64.to_radians() * (-(2f64.ln()) * t / 40.0).exp() * (w * t).cos();
+        let (v, tr) = track(f, 0.0625, 4000.0);
+        assert_eq!(v, Verdict::Decayed);
+        let m = tr.measurement().unwrap();
+        assert!((m.period - 40.0).abs() < 0.5, "period {}", m.period);
+        // the amplitude halves per cycle: a relative change of -1 in the convention (a_k - a_{k-1}) / a_k
+        assert!((m.amplitude_change + 1.0).abs() < 0.05, "{m:?}");
     }
 }

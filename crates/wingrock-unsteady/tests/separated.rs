@@ -77,7 +77,10 @@ fn separated_flow_with_an_attached_apex_becomes_steady() {
     };
     let (c12, c16) = (at(12.0), at(16.0));
     eprintln!("CL(12) {c12} CL(16) {c16}");
-    assert!(((c16 - c12) / c16).abs() < 5e-3, "not steady: CL(12) {c12} CL(16) {c16}");
+    assert!(
+        ((c16 - c12) / c16).abs() < 5e-3,
+        "not steady: CL(12) {c12} CL(16) {c16}"
+    );
     // the symmetric flow carries no rolling moment: both halves shed their own sheet, built the
     // same way, so the moment is round-off of the size of C_N times machine epsilon times the
     // number of operations summed (about 1e4), i.e. below 1e-10
@@ -88,9 +91,17 @@ fn separated_flow_with_an_attached_apex_becomes_steady() {
     let (_, nc) = out.wake.bound_shape;
     let g0 = &out.wake.bound_gamma[..nc];
     for j in nc / 2..nc - 1 {
-        assert!(g0[j + 1] > g0[j], "edge circulation along the right leading edge: {g0:?}");
+        assert!(
+            g0[j + 1] > g0[j],
+            "edge circulation along the right leading edge: {g0:?}"
+        );
     }
-    let le_sheets = out.wake.sheets.iter().filter(|s| s.kind == SheetKind::LeadingEdge).count();
+    let le_sheets = out
+        .wake
+        .sheets
+        .iter()
+        .filter(|s| s.kind == SheetKind::LeadingEdge)
+        .count();
     assert_eq!(le_sheets, 2, "one sheet per half of the leading edge");
 }
 
