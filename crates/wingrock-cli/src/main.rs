@@ -8,6 +8,7 @@ mod case;
 mod commands;
 mod derivatives;
 mod geometry_case;
+mod identify_cmd;
 mod output;
 mod plots;
 mod sweep_case;
@@ -159,6 +160,26 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Identify the rolling-moment derivatives of Eqs. 2-3 from forced-roll cycles of the unsteady
+    /// lattice at each alpha, with the first-order limit cycle they predict, and write them as a
+    /// derivative-table case for `sweep` (docs/unsteady.md, identification).
+    Identify {
+        /// The unsteady case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady].
+        case: PathBuf,
+        /// Angle of attack in degrees (repeat for several); overrides `flight.alpha_deg`.
+        #[arg(long = "alpha-deg", allow_hyphen_values = true)]
+        alpha_deg: Vec<f64>,
+        /// Reference reduced frequency k0 = Omega b / 2V of the forced-roll design (default 0.025).
+        #[arg(long = "reduced-frequency")]
+        reduced_frequency: Option<f64>,
+        /// Write identified.toml (a derivative-table case) and identified.json here; a rerun with
+        /// the same case, alphas and design reads them back instead of recomputing.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print one JSON array (one object per alpha) instead of a table.
+        #[arg(long)]
+        json: bool,
+    },
     /// Run every fixture comparison and print the table of docs/validation.md (or write or check it).
     Validate {
         /// Regenerate this file (docs/validation.md): the table, then docs/validation/*.md verbatim.
@@ -302,6 +323,13 @@ fn main() -> ExitCode {
             json,
         } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json).map(Report::text),
         Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()).map(Report::text),
+        Command::Identify {
+            case,
+            alpha_deg,
+            reduced_frequency,
+            out,
+            json,
+        } => identify_cmd::identify(&case, &alpha_deg, reduced_frequency, out.as_deref(), json).map(Report::text),
         Command::Unsteady {
             case,
             motion,

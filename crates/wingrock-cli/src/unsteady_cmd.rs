@@ -18,14 +18,14 @@ use wingrock_unsteady::{
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawCase {
-    name: Option<String>,
-    units: Option<String>,
+pub(crate) struct RawCase {
+    pub(crate) name: Option<String>,
+    pub(crate) units: Option<String>,
     reference: Option<RawReference>,
     geometry: Option<RawGeometry>,
     lattice: Option<RawLattice>,
-    flight: Option<RawFlight>,
-    mass: Option<RawMass>,
+    pub(crate) flight: Option<RawFlight>,
+    pub(crate) mass: Option<RawMass>,
     unsteady: Option<RawUnsteady>,
     // sections of sweep and predict cases that this command cannot use: named on stderr
     model: Option<toml::Value>,
@@ -42,10 +42,10 @@ struct RawReference {
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawFlight {
-    speed: Option<f64>,
-    density: Option<f64>,
-    alpha_deg: Option<toml::Value>,
+pub(crate) struct RawFlight {
+    pub(crate) speed: Option<f64>,
+    pub(crate) density: Option<f64>,
+    pub(crate) alpha_deg: Option<toml::Value>,
     mach: Option<f64>,
     theta_deg: Option<f64>,
     gravity: Option<f64>,
@@ -54,8 +54,8 @@ struct RawFlight {
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 #[allow(non_snake_case)]
-struct RawMass {
-    Ixx: Option<f64>,
+pub(crate) struct RawMass {
+    pub(crate) Ixx: Option<f64>,
     Izz: Option<f64>,
     Ixz: Option<f64>,
     mass: Option<f64>,
@@ -94,14 +94,14 @@ struct RawUnsteady {
 /// convergence).
 const DEFAULT_LATTICE: (usize, usize) = (8, 8);
 
-struct Setup {
-    name: String,
+pub(crate) struct Setup {
+    pub(crate) name: String,
     alpha_deg: f64,
-    lattice: UnsteadyLattice,
-    motion: Motion,
+    pub(crate) lattice: UnsteadyLattice,
+    pub(crate) motion: Motion,
     duration: f64,
     /// c_r / V in seconds (None without a speed).
-    time_unit_s: Option<f64>,
+    pub(crate) time_unit_s: Option<f64>,
     notes: Vec<String>,
 }
 
@@ -109,7 +109,7 @@ fn opt_finite(field: &str, v: Option<f64>) -> Result<Option<f64>, String> {
     v.map(|x| need(field, Some(x), "a finite number")).transpose()
 }
 
-fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Result<Setup, String> {
+pub(crate) fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Result<Setup, String> {
     let raw: RawCase = toml::from_str(text).map_err(|e| one_line_toml_error(&e, text))?;
     let mut notes = Vec::new();
     for (present, section) in [

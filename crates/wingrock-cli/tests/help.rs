@@ -5,7 +5,7 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 8] = [
+const COMMANDS: [&str; 9] = [
     "",
     "predict",
     "simulate",
@@ -13,6 +13,7 @@ const COMMANDS: [&str; 8] = [
     "sweep",
     "aero",
     "unsteady",
+    "identify",
     "validate",
 ];
 

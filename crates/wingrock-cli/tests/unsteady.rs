@@ -130,3 +130,56 @@ fn the_fixtures_parse() {
         assert!(err.contains("alpha_deg"), "{f}: {err}");
     }
 }
+
+/// `wingrock identify` writes a derivative-table case that `sweep` runs (the paper's outer
+/// iteration on the identified derivatives), and a rerun of the same case and design reads the
+/// cache.
+#[test]
+fn identify_writes_a_table_case_that_predict_runs_and_reruns_from_the_cache() {
+    let path = temp_case("identify_small", SMALL);
+    let dir = path.with_extension("identified");
+    let _ = std::fs::remove_dir_all(&dir);
+    let args = [
+        "identify",
+        path.to_str().unwrap(),
+        "--alpha-deg",
+        "20",
+        "--alpha-deg",
+        "30",
+        "--reduced-frequency",
+        "0.1",
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ];
+    let first = run(&args);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&first.stdout).unwrap();
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    for (r, a) in rows.iter().zip([20.0, 30.0]) {
+        assert_eq!(r["alpha_deg"].as_f64(), Some(a));
+        for k in ["Cl_beta", "Cl_p0", "Cl_pbeta", "Cl_pp", "damping_residual"] {
+            assert!(r[k].as_f64().is_some_and(f64::is_finite), "{k} in {r}");
+        }
+        // a restoring roll stiffness: the in-phase loop of a flat delta at alpha > 0
+        assert!(r["Cl_beta"].as_f64().unwrap() < 0.0, "{r}");
+    }
+    let table = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
+    assert!(
+        table.contains("[derivatives]") && table.contains("Cl_pp = ["),
+        "{table}"
+    );
+    // the theory runs on it unchanged
+    let p = run_json(&["sweep", dir.join("identified.toml").to_str().unwrap(), "--json"]);
+    eprintln!("{p}");
+    // the rerun reads the cache and answers the same, bit for bit
+    let second = run(&args);
+    assert!(second.status.success());
+    assert!(
+        String::from_utf8_lossy(&second.stderr).contains("read from the cache"),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    assert_eq!(first.stdout, second.stdout);
+}

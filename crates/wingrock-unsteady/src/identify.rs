@@ -198,6 +198,24 @@ impl IdentifiedDerivatives {
     }
 }
 
+/// The identified derivatives at several α as the user-data table of `wingrock-model`
+/// (`alpha` in rad, ascending), so that [`wingrock_model::PolynomialAero`] carries them into the
+/// paper's outer iteration and the sweep unchanged. Only the rolling-moment columns of Eqs. 2–3
+/// are filled: the free-to-roll rig has one degree of freedom.
+pub fn derivative_table(points: &[(f64, IdentifiedDerivatives)]) -> wingrock_model::DerivativeTable {
+    let mut p: Vec<&(f64, IdentifiedDerivatives)> = points.iter().collect();
+    p.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let col = |f: fn(&IdentifiedDerivatives) -> f64| Some(p.iter().map(|(_, d)| f(d)).collect());
+    wingrock_model::DerivativeTable {
+        alpha: p.iter().map(|(a, _)| *a).collect(),
+        cl_beta: col(|d| d.cl_beta),
+        cl_p0: col(|d| d.cl_p0),
+        cl_pbeta: col(|d| d.cl_pbeta),
+        cl_pp: col(|d| d.cl_pp),
+        ..Default::default()
+    }
+}
+
 impl UnsteadyLattice {
     /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold for `cycles` cycles and
     /// return the first harmonic of the last one (the phase origin shifted so that
@@ -241,9 +259,11 @@ impl UnsteadyLattice {
     }
 
     /// Identify the Eq. 2–3 derivatives from forced-roll cycles at each `(A, k)` of `design`.
+    /// The cycles are independent runs and go in parallel (rayon).
     pub fn identify(&self, design: &[(f64, f64)], cycles: usize) -> Result<IdentifiedDerivatives, UnsteadyError> {
+        use rayon::prelude::*;
         let responses = design
-            .iter()
+            .par_iter()
             .map(|&(a, k)| self.cycle_response(a, k, cycles))
             .collect::<Result<Vec<_>, _>>()?;
         fit(self.alpha(), &responses)

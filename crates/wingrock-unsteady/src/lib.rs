@@ -51,7 +51,7 @@ pub mod wake;
 
 pub use cycle::CycleMeasurement;
 pub use error::UnsteadyError;
-pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives};
+pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives, derivative_table};
 pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
 pub use options::{Apex, FarWake, Kutta, UnsteadyOptions, separation_default};
