@@ -5,6 +5,7 @@
 use criterion::{criterion_group, criterion_main};
 
 mod aero;
+mod continuation;
 mod core;
 mod sweep;
 mod unsteady;
@@ -16,6 +17,7 @@ criterion_group!(
     aero::benches,
     vortex_lift::benches,
     sweep::benches,
-    unsteady::benches
+    unsteady::benches,
+    continuation::benches
 );
 criterion_main!(benches);

@@ -6,6 +6,7 @@
 mod aero_cmd;
 mod case;
 mod commands;
+mod continue_cmd;
 mod derivatives;
 mod geometry_case;
 mod output;
@@ -159,6 +160,27 @@ enum Command {
         #[arg(long)]
         json: bool,
     },
+    /// Bifurcation diagram: continue the exact limit cycle in one parameter from the Hopf point and
+    /// from the case's cycles, with stability, folds and the first-order branches.
+    Continue {
+        /// The case file (TOML) with a derivative set.
+        case: PathBuf,
+        /// alpha_deg, speed, density, mass, Ixx, Izz, Ixz, or a derivative key (Cl_p0, Cn_r, ...).
+        #[arg(long)]
+        parameter: String,
+        /// Lower end of the parameter range (deg for alpha_deg; default in docs/continuation.md).
+        #[arg(long, allow_hyphen_values = true)]
+        from: Option<f64>,
+        /// Upper end of the parameter range.
+        #[arg(long, allow_hyphen_values = true)]
+        to: Option<f64>,
+        /// Write branches.csv, branches.json and bifurcation.svg into this directory.
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print one JSON object (branches, special points, first-order branches).
+        #[arg(long)]
+        json: bool,
+    },
     /// Run every fixture comparison and print the table of docs/validation.md (or write or check it).
     Validate {
         /// Regenerate this file (docs/validation.md): the table, then docs/validation/*.md verbatim.
@@ -301,6 +323,14 @@ fn main() -> ExitCode {
             potential,
             json,
         } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json).map(Report::text),
+        Command::Continue {
+            case,
+            parameter,
+            from,
+            to,
+            out,
+            json,
+        } => continue_cmd::continue_cmd(&case, &parameter, from, to, out.as_deref(), json).map(Report::text),
         Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()).map(Report::text),
         Command::Unsteady {
             case,

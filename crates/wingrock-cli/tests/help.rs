@@ -5,12 +5,13 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 8] = [
+const COMMANDS: [&str; 9] = [
     "",
     "predict",
     "simulate",
     "derivatives",
     "sweep",
+    "continue",
     "aero",
     "unsteady",
     "validate",

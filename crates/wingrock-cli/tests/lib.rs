@@ -2,6 +2,7 @@
 
 mod aero;
 mod bad_input;
+mod continuation;
 mod derivatives;
 mod help;
 mod predict;

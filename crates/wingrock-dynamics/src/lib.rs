@@ -66,7 +66,10 @@ pub use integrate::{
     Crossing, DenseStep, Dopri5, Event, IntegratorOptions, IntegratorStats, OdeSystem, find_crossings, find_events,
     illinois, integrate,
 };
-pub use shooting::{PeriodicOrbit, periodic_orbit_3dof, periodic_orbit_roll};
+pub use shooting::{
+    PeriodicOrbit, SectionMap, periodic_orbit_3dof, periodic_orbit_3dof_at, periodic_orbit_roll,
+    periodic_orbit_roll_at, section_coordinates_3dof, section_map_3dof, section_map_roll,
+};
 pub use simulate::{
     DECAY_FRACTION, DEFAULT_MAX_STEPS, DIVERGENCE_ROLL, DIVERGENCE_SIDESLIP, LimitCycleMeasurement, ModeRatio,
     REST_FRACTION, RIPPLE_FRACTION, STIFF_STEPS_MAX, SimOptions, StopReason, Verdict, WALL_CHECK_STEPS,

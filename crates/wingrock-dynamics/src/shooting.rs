@@ -125,6 +125,7 @@ impl<F: Flow<N>, const N: usize, const M: usize> OdeSystem<M> for Variational<'_
 }
 
 /// The result of one return-map evaluation.
+#[derive(Clone, Copy)]
 struct Return<const N: usize> {
     z: [f64; N],
     monodromy: [[f64; N]; N],
@@ -302,11 +303,24 @@ fn finish<F: Flow<N>, const N: usize, const M: usize>(
     c: Converged<N>,
     phi: usize,
     p: usize,
-    mut initial_state: Vec<f64>,
+    initial_state: Vec<f64>,
     center_phi: bool,
 ) -> Result<PeriodicOrbit, DynamicsError> {
     let mut steps = Vec::new();
     let ret = return_map::<F, N, M>(flow, &c.z, phi, p, Some(&mut steps))?;
+    measure_orbit(c, &ret, &steps, phi, p, initial_state, center_phi)
+}
+
+/// Measure the orbit through `c.z` from the dense output `steps` of its return `ret`.
+fn measure_orbit<const N: usize, const M: usize>(
+    c: Converged<N>,
+    ret: &Return<N>,
+    steps: &[DenseStep<M>],
+    phi: usize,
+    p: usize,
+    mut initial_state: Vec<f64>,
+    center_phi: bool,
+) -> Result<PeriodicOrbit, DynamicsError> {
     let ch = Channels {
         phi,
         p,
@@ -314,7 +328,7 @@ fn finish<F: Flow<N>, const N: usize, const M: usize>(
         psi: None,
         rest: &[],
     };
-    let m = measure_cycle(&steps, 0.0, ret.period, c.z[phi], ret.phi_min, &ch);
+    let m = measure_cycle(steps, 0.0, ret.period, c.z[phi], ret.phi_min, &ch);
     if center_phi {
         // φ is a neutral (translation) coordinate: report the orbit with zero mean roll.
         initial_state[phi] -= m.mean;
@@ -427,4 +441,120 @@ fn advance_to_peak(model: &ThreeDof, z: [f64; 4], peaks: usize) -> Result<[f64; 
             return Err(DynamicsError::NoReturn { time: solver.t() });
         }
     }
+}
+
+/// One evaluation of the Poincaré return map on the section coordinates, for callers that run
+/// their own Newton iteration (the pseudo-arclength continuation of `wingrock-continuation`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionMap {
+    /// $P(u)$ on the section coordinates (rad, rad/s).
+    pub image: Vec<f64>,
+    /// $DP(u)$, the projected monodromy of the [module docs](self), on the same coordinates.
+    pub jacobian: DMatrix<f64>,
+    /// Return time, s.
+    pub period: f64,
+}
+
+/// The section coordinates of the 3-DOF return map as indices into the reduced state
+/// $z = [\beta, \varphi, p, \dot\psi]$, and which of them is the amplitude coordinate used to
+/// deflate the trivial fixed point: $[\beta, \varphi, \dot\psi]$ with $\varphi$, or, without
+/// gravity ($\bar Y_\varphi = 0$, $\varphi$ a neutral translation), $[\beta, \dot\psi]$ with
+/// $\beta$ (module docs).
+pub fn section_coordinates_3dof(model: &ThreeDof) -> (&'static [usize], usize) {
+    if model.barred.y_phi == 0.0 {
+        (&[0, 3], 0)
+    } else {
+        (&[0, 1, 3], 1)
+    }
+}
+
+fn check_section(u: &[f64], n: usize) -> Result<(), DynamicsError> {
+    if u.len() != n {
+        return Err(DynamicsError::InvalidInput {
+            field: "section point length",
+            value: u.len() as f64,
+            expected: "as many values as section coordinates",
+        });
+    }
+    for &v in u {
+        finite("section point", v)?;
+    }
+    Ok(())
+}
+
+/// The 1-DOF return map $P(a)$ from the positive peak $(\varphi, \dot\varphi) = (a, 0)$, with
+/// $P'(a)$ (a 1×1 Jacobian).
+pub fn section_map_roll<M: RollModel>(model: &M, a: f64) -> Result<SectionMap, DynamicsError> {
+    check_section(&[a], 1)?;
+    let flow = RollFlow(model);
+    let ret = return_map::<_, 2, 6>(&flow, &[a, 0.0], 0, 1, None)?;
+    let dp = section_jacobian(&flow, &ret, 1, &[0]);
+    Ok(SectionMap {
+        image: vec![ret.z[0]],
+        jacobian: dp,
+        period: ret.period,
+    })
+}
+
+/// The 3-DOF return map from the positive roll peak with section coordinates `u` in the order
+/// of [`section_coordinates_3dof`] ($p = 0$; without gravity $\varphi = 0$ at the start).
+pub fn section_map_3dof(model: &ThreeDof, u: &[f64]) -> Result<SectionMap, DynamicsError> {
+    let (sec, _) = section_coordinates_3dof(model);
+    check_section(u, sec.len())?;
+    let z = section_state(sec, u);
+    let ret = return_map::<_, 4, 20>(model, &z, 1, 2, None)?;
+    let dp = section_jacobian(model, &ret, 2, sec);
+    Ok(SectionMap {
+        image: sec.iter().map(|&i| ret.z[i]).collect(),
+        jacobian: dp,
+        period: ret.period,
+    })
+}
+
+fn section_state(sec: &[usize], u: &[f64]) -> [f64; 4] {
+    let mut z = [0.0; 4];
+    for (&i, &v) in sec.iter().zip(u) {
+        z[i] = v;
+    }
+    z
+}
+
+/// The orbit through the section point `a` of a 1-DOF model, measured without a Newton
+/// iteration (`iterations` = 0, `residual` = $|P(a) - a|$): for a point another solver has
+/// already converged.
+pub fn periodic_orbit_roll_at<M: RollModel>(model: &M, a: f64) -> Result<PeriodicOrbit, DynamicsError> {
+    check_section(&[a], 1)?;
+    let flow = RollFlow(model);
+    let mut steps = Vec::new();
+    let ret = return_map::<_, 2, 6>(&flow, &[a, 0.0], 0, 1, Some(&mut steps))?;
+    let dp = section_jacobian(&flow, &ret, 1, &[0]);
+    let residual = (ret.z[0] - a).abs();
+    let c = Converged {
+        z: [a, 0.0],
+        ret,
+        dp,
+        iterations: 0,
+        residual,
+    };
+    measure_orbit(c, &ret, &steps, 0, 1, vec![a, 0.0], false)
+}
+
+/// The 3-DOF orbit through the section point `u` ([`section_map_3dof`]), measured without a
+/// Newton iteration, as [`periodic_orbit_roll_at`].
+pub fn periodic_orbit_3dof_at(model: &ThreeDof, u: &[f64]) -> Result<PeriodicOrbit, DynamicsError> {
+    let (sec, _) = section_coordinates_3dof(model);
+    check_section(u, sec.len())?;
+    let z = section_state(sec, u);
+    let mut steps = Vec::new();
+    let ret = return_map::<_, 4, 20>(model, &z, 1, 2, Some(&mut steps))?;
+    let dp = section_jacobian(model, &ret, 2, sec);
+    let residual = sec.iter().map(|&i| (ret.z[i] - z[i]).abs()).fold(0.0, f64::max);
+    let c = Converged {
+        z,
+        ret,
+        dp,
+        iterations: 0,
+        residual,
+    };
+    measure_orbit(c, &ret, &steps, 1, 2, vec![z[0], z[1], 0.0, 0.0, z[3]], sec.len() == 2)
 }

@@ -96,6 +96,7 @@ fn the_graph_is_the_workspace() {
         "wingrock-aero",
         "wingrock-sweep",
         "wingrock-unsteady",
+        "wingrock-continuation",
         "wingrock-cli",
     ] {
         assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
@@ -181,6 +182,26 @@ fn asymptotic_builds_only_on_dynamics() {
         BTreeSet::from(["wingrock-dynamics"]),
         "wingrock-asymptotic links {linked:?}"
     );
+}
+
+/// Continuation follows the shooting problem of dynamics and draws the first-order branches of
+/// asymptotic and the solver beside it; it needs no lattice, no faer and nothing above the
+/// solver, so that the CLI glue can be re-pointed without touching it.
+#[test]
+fn continuation_builds_only_on_the_solver_stack() {
+    let g = workspace();
+    let linked = closure(&g, "wingrock-continuation");
+    assert_eq!(
+        wingrock(&linked),
+        BTreeSet::from([
+            "wingrock-asymptotic",
+            "wingrock-dynamics",
+            "wingrock-model",
+            "wingrock-solver"
+        ]),
+        "wingrock-continuation links {linked:?}"
+    );
+    assert!(!linked.contains("faer"), "wingrock-continuation links faer");
 }
 
 /// The top-level modules of every library crate form no import cycle (a cycle means two

@@ -1,0 +1,494 @@
+//! `wingrock continue`: the bifurcation diagram of a derivative-set case in one parameter
+//! (wingrock-continuation), as a table, JSON, CSV and an SVG.
+//!
+//! The case is read through [`load`], the one place that knows which case reader is used, so
+//! that the glue can be re-pointed at another case crate by changing that function only.
+
+use crate::case::{CaseFile, DofChoice, num};
+use crate::plots::{Chart, Curve, Stroke, chart};
+use serde::Serialize;
+use std::fmt::Write as _;
+use std::path::Path;
+use wingrock_continuation::{
+    BranchEnd, BranchStart, CaseFamily, ContinuationOptions, CycleStart, Diagram, FirstOrderMethod, Parameter,
+    ParameterRange, SpecialKind, diagram,
+};
+use wingrock_dynamics::{Case, Kinematics};
+use wingrock_solver::{Dof, Method, Outcome, PredictOptions, predict};
+
+/// What the continuation needs from a case file.
+struct LoadedCase {
+    name: String,
+    case: Case,
+    dof: Dof,
+    method: Method,
+    kinematics: Kinematics,
+    /// More than one α in the file: the first is the base case.
+    alphas: usize,
+}
+
+/// Read the case through the CLI's case reader (the one call to re-point).
+fn load(path: &Path) -> Result<LoadedCase, String> {
+    let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
+    let alpha_deg = *cf
+        .alphas_deg
+        .first()
+        .ok_or_else(|| format!("{}: flight.alpha_deg is empty", path.display()))?;
+    let case = cf.case_at(alpha_deg).map_err(|e| e.to_string())?;
+    Ok(LoadedCase {
+        name: cf.name.clone(),
+        case,
+        dof: match cf.dof {
+            DofChoice::One => Dof::One,
+            DofChoice::Three => Dof::Three,
+        },
+        method: cf.method,
+        kinematics: cf.kinematics,
+        alphas: cf.alphas_deg.len(),
+    })
+}
+
+/// The `--parameter` value: `alpha_deg` (degrees at this edge) or a library parameter key.
+fn parse_parameter(name: &str) -> Result<(Parameter, bool), String> {
+    match name {
+        "alpha_deg" => Ok((Parameter::Alpha, true)),
+        "alpha" => Err("invalid --parameter alpha: expected alpha_deg (degrees)".into()),
+        other => Parameter::from_key(other).map(|p| (p, false)).map_err(|e| {
+            format!(
+                "invalid --parameter {other}: {}",
+                e.to_string().replace("alpha,", "alpha_deg,")
+            )
+        }),
+    }
+}
+
+/// The default range (docs/continuation.md): α from 1° to 60°; a positive quantity (V, ρ, m,
+/// I_xx, I_zz) from a quarter to four times its value; any other from λ0 − 2w to λ0 + 2w with
+/// w = |λ0|, or 0.1 when λ0 = 0.
+fn default_range(p: Parameter, value: f64) -> (f64, f64) {
+    match p {
+        Parameter::Alpha => (1f64.to_radians(), 60f64.to_radians()),
+        Parameter::Speed | Parameter::Density | Parameter::Mass | Parameter::Ixx | Parameter::Izz => {
+            (0.25 * value, 4.0 * value)
+        }
+        _ => {
+            let w = if value == 0.0 { 0.1 } else { value.abs() };
+            (value - 2.0 * w, value + 2.0 * w)
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct PointRecord {
+    parameter: f64,
+    amplitude_deg: f64,
+    period_s: f64,
+    stable: bool,
+}
+
+#[derive(Serialize)]
+struct BranchRecord {
+    start: &'static str,
+    points: Vec<PointRecord>,
+    end: &'static str,
+    end_detail: String,
+}
+
+#[derive(Serialize)]
+struct SpecialRecord {
+    kind: &'static str,
+    parameter: f64,
+    amplitude_deg: f64,
+}
+
+#[derive(Serialize)]
+struct FirstOrderRecord {
+    method: &'static str,
+    points: Vec<PointRecord>,
+}
+
+#[derive(Serialize)]
+struct DiagramRecord {
+    case: String,
+    parameter_name: String,
+    branches: Vec<BranchRecord>,
+    special_points: Vec<SpecialRecord>,
+    first_order: Vec<FirstOrderRecord>,
+    failed_starts: Vec<String>,
+}
+
+fn end_code(e: &BranchEnd) -> &'static str {
+    match e {
+        BranchEnd::AmplitudeOverLimit { .. } => "amplitude_over_pi_over_2",
+        BranchEnd::PeriodBlowUp { .. } => "period_blow_up",
+        BranchEnd::NoConvergence { .. } => "no_convergence",
+        BranchEnd::ParameterBound { .. } => "parameter_bound",
+        BranchEnd::ReturnedToTrim { .. } => "returned_to_trim",
+        BranchEnd::MaxPoints { .. } => "max_points",
+    }
+}
+
+struct Units {
+    name: String,
+    deg: bool,
+}
+
+impl Units {
+    fn out(&self, x: f64) -> f64 {
+        if self.deg { x.to_degrees() } else { x }
+    }
+}
+
+fn end_detail(e: &BranchEnd, u: &Units) -> String {
+    let n = &u.name;
+    match e {
+        BranchEnd::AmplitudeOverLimit { parameter, amplitude } => format!(
+            "amplitude {} deg over 90 deg at {n} = {}",
+            num(amplitude.to_degrees()),
+            num(u.out(*parameter))
+        ),
+        BranchEnd::PeriodBlowUp { parameter, period } => {
+            format!("period {} s blew up at {n} = {}", num(*period), num(u.out(*parameter)))
+        }
+        BranchEnd::NoConvergence { parameter, detail } => {
+            format!("no convergence after {n} = {}: {detail}", num(u.out(*parameter)))
+        }
+        BranchEnd::ParameterBound { parameter } => format!("reached {n} = {}", num(u.out(*parameter))),
+        BranchEnd::ReturnedToTrim { parameter } => {
+            format!("returned to the trim (Hopf) at {n} = {}", num(u.out(*parameter)))
+        }
+        BranchEnd::MaxPoints { points } => format!("{points} points"),
+    }
+}
+
+fn record(d: &Diagram, name: &str, u: &Units) -> DiagramRecord {
+    let branches = d
+        .branches
+        .iter()
+        .map(|b| BranchRecord {
+            start: match b.start {
+                BranchStart::Hopf => "hopf",
+                BranchStart::CycleForward => "cycle_forward",
+                BranchStart::CycleBackward => "cycle_backward",
+            },
+            points: b
+                .points
+                .iter()
+                .map(|p| PointRecord {
+                    parameter: u.out(p.parameter),
+                    amplitude_deg: p.amplitude.to_degrees(),
+                    period_s: p.period,
+                    stable: p.stable,
+                })
+                .collect(),
+            end: end_code(&b.end),
+            end_detail: end_detail(&b.end, u),
+        })
+        .collect();
+    let special_points = d
+        .special_points
+        .iter()
+        .map(|s| SpecialRecord {
+            kind: match s.kind {
+                SpecialKind::Hopf => "hopf",
+                SpecialKind::Fold => "fold",
+                SpecialKind::PeriodDoubling => "period_doubling",
+                SpecialKind::Torus => "torus",
+            },
+            parameter: u.out(s.parameter),
+            amplitude_deg: s.amplitude.to_degrees(),
+        })
+        .collect();
+    let first_order = d
+        .first_order
+        .iter()
+        .map(|f| FirstOrderRecord {
+            method: method_name(f.method),
+            points: f
+                .points
+                .iter()
+                .map(|c| PointRecord {
+                    parameter: u.out(c.parameter),
+                    amplitude_deg: c.amplitude.to_degrees(),
+                    period_s: c.period,
+                    stable: c.stable,
+                })
+                .collect(),
+        })
+        .collect();
+    DiagramRecord {
+        case: name.to_string(),
+        parameter_name: u.name.clone(),
+        branches,
+        special_points,
+        first_order,
+        failed_starts: d.failed_starts.clone(),
+    }
+}
+
+fn method_name(m: FirstOrderMethod) -> &'static str {
+    match m {
+        FirstOrderMethod::Averaging => "first_order_averaging",
+        FirstOrderMethod::Paper => "paper_eqs_19_22",
+        FirstOrderMethod::HarmonicBalance => "hb1",
+    }
+}
+
+fn csv_text(d: &Diagram, u: &Units) -> Result<String, String> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    let header = [
+        "branch",
+        "start",
+        u.name.as_str(),
+        "amplitude_deg",
+        "amplitude_peak_deg",
+        "period_s",
+        "stable",
+        "max_abs_multiplier",
+        "multipliers",
+    ];
+    w.write_record(header).map_err(|e| e.to_string())?;
+    for (i, b) in d.branches.iter().enumerate() {
+        for p in &b.points {
+            let max = p.multipliers.iter().map(|m| m.0.hypot(m.1)).fold(0.0, f64::max);
+            let mus: Vec<String> = p
+                .multipliers
+                .iter()
+                .map(|m| {
+                    if m.1 == 0.0 {
+                        num(m.0)
+                    } else {
+                        format!("{}{:+}i", num(m.0), m.1)
+                    }
+                })
+                .collect();
+            w.write_record([
+                i.to_string(),
+                format!("{:?}", b.start),
+                num(u.out(p.parameter)),
+                num(p.amplitude.to_degrees()),
+                num(p.amplitude_peak.to_degrees()),
+                num(p.period),
+                p.stable.to_string(),
+                num(max),
+                mus.join(" "),
+            ])
+            .map_err(|e| e.to_string())?;
+        }
+    }
+    let bytes = w.into_inner().map_err(|e| e.to_string())?;
+    String::from_utf8(bytes).map_err(|e| e.to_string())
+}
+
+fn svg(d: &Diagram, u: &Units, case_name: &str) -> Result<String, String> {
+    let mut curves = Vec::new();
+    for (i, b) in d.branches.iter().enumerate() {
+        // Split each branch where the stability changes, overlapping by one point so the line
+        // is continuous; solid where stable, dashed where unstable.
+        let mut seg: Vec<(f64, f64)> = Vec::new();
+        let mut stable = b.points.first().is_some_and(|p| p.stable);
+        let mut labelled = [false, false];
+        let mut flush = |seg: &mut Vec<(f64, f64)>, stable: bool, curves: &mut Vec<Curve>| {
+            if seg.len() > 1 {
+                let k = usize::from(!stable);
+                let label = if labelled[k] || i > 0 {
+                    String::new()
+                } else {
+                    labelled[k] = true;
+                    if stable {
+                        "exact cycle, stable"
+                    } else {
+                        "exact cycle, unstable"
+                    }
+                    .to_string()
+                };
+                let stroke = if stable { Stroke::Solid } else { Stroke::Dashed };
+                curves.push(Curve::new(label, seg.clone(), stroke, 0));
+            }
+            seg.clear();
+        };
+        for p in &b.points {
+            let xy = (u.out(p.parameter), p.amplitude.to_degrees());
+            if p.stable != stable {
+                seg.push(xy);
+                flush(&mut seg, stable, &mut curves);
+                stable = p.stable;
+            }
+            seg.push(xy);
+        }
+        flush(&mut seg, stable, &mut curves);
+    }
+    for (k, f) in d.first_order.iter().enumerate() {
+        let label = match f.method {
+            FirstOrderMethod::Averaging => "first-order averaging (Eq. 9)",
+            FirstOrderMethod::Paper => "paper Eqs. 19-22",
+            FirstOrderMethod::HarmonicBalance => "HB1",
+        };
+        let pts: Vec<(f64, f64)> = f
+            .points
+            .iter()
+            .map(|c| (u.out(c.parameter), c.amplitude.to_degrees()))
+            .collect();
+        // Small markers would need a new stroke kind; a thin dashed trace of sorted roots is
+        // misleading across several roots, so the roots are drawn as filled markers.
+        curves.push(Curve::new(label, pts, Stroke::Filled, 3 + k));
+    }
+    for (kind, label, color) in [
+        (SpecialKind::Hopf, "Hopf", 1),
+        (SpecialKind::Fold, "fold", 2),
+        (SpecialKind::PeriodDoubling, "period doubling", 5),
+        (SpecialKind::Torus, "torus", 6),
+    ] {
+        let pts: Vec<(f64, f64)> = d
+            .special_points
+            .iter()
+            .filter(|s| s.kind == kind)
+            .map(|s| (u.out(s.parameter), s.amplitude.to_degrees()))
+            .collect();
+        if !pts.is_empty() {
+            curves.push(Curve::new(label, pts, Stroke::Filled, color));
+        }
+    }
+    let x_label = if u.deg {
+        "angle of attack alpha, deg".to_string()
+    } else {
+        format!("{} (case units)", u.name)
+    };
+    chart(
+        &Chart {
+            title: "Roll amplitude against the parameter (solid stable, dashed unstable)",
+            x_label: &x_label,
+            y_label: "first-harmonic roll amplitude A, deg",
+            y_zero: true,
+            x_zero: false,
+            subtitle: case_name,
+            headroom: 0.25,
+        },
+        &curves,
+    )
+}
+
+fn table(d: &Diagram, u: &Units, case_name: &str) -> String {
+    let mut t = String::new();
+    let _ = writeln!(t, "{case_name}: continuation in {}", u.name);
+    for (i, b) in d.branches.iter().enumerate() {
+        let _ = writeln!(
+            t,
+            "\nbranch {i} ({:?}, {} points): ends: {}",
+            b.start,
+            b.points.len(),
+            end_detail(&b.end, u)
+        );
+        let _ = writeln!(
+            t,
+            "{:>14} {:>12} {:>10} {:>9} {:>8}",
+            u.name, "A (deg)", "P (s)", "max|mu|", "stable"
+        );
+        // Every fifth point, and the last: the full branch is in the CSV and the JSON.
+        let n = b.points.len();
+        for (k, p) in b.points.iter().enumerate() {
+            if k % 5 != 0 && k + 1 != n {
+                continue;
+            }
+            let max = p.multipliers.iter().map(|m| m.0.hypot(m.1)).fold(0.0, f64::max);
+            let _ = writeln!(
+                t,
+                "{:>14.6} {:>12.4} {:>10.5} {:>9.5} {:>8}",
+                u.out(p.parameter),
+                p.amplitude.to_degrees(),
+                p.period,
+                max,
+                if p.stable { "yes" } else { "no" }
+            );
+        }
+    }
+    let _ = writeln!(t, "\nspecial points:");
+    if d.special_points.is_empty() {
+        let _ = writeln!(t, "  none");
+    }
+    for s in &d.special_points {
+        let _ = writeln!(
+            t,
+            "  {:?} at {} = {}, A = {} deg",
+            s.kind,
+            u.name,
+            num(u.out(s.parameter)),
+            num(s.amplitude.to_degrees())
+        );
+    }
+    for f in &d.failed_starts {
+        let _ = writeln!(t, "start failed: {f}");
+    }
+    t
+}
+
+/// Run `wingrock continue`.
+pub fn continue_cmd(
+    path: &Path,
+    parameter: &str,
+    from: Option<f64>,
+    to: Option<f64>,
+    out: Option<&Path>,
+    json: bool,
+) -> Result<String, String> {
+    let lc = load(path)?;
+    let (p, deg) = parse_parameter(parameter)?;
+    let units = Units {
+        name: parameter.to_string(),
+        deg,
+    };
+    if lc.alphas > 1 {
+        eprintln!(
+            "note: {} lists {} angles of attack; the first is the base case",
+            path.display(),
+            lc.alphas
+        );
+    }
+    let family = CaseFamily::new(lc.case, p, lc.dof, lc.kinematics).map_err(|e| e.to_string())?;
+    let base = p.get(&lc.case);
+    let (dlo, dhi) = default_range(p, base);
+    let to_internal = |x: f64| if deg { x.to_radians() } else { x };
+    let lo = from.map_or(dlo, to_internal);
+    let hi = to.map_or(dhi, to_internal);
+    let range = ParameterRange::new(lo, hi).map_err(|e| format!("--from/--to: {e}"))?;
+    // Start cycles: every first-order cycle of the case at its own parameter value.
+    let mut starts = Vec::new();
+    if range.lo <= base && base <= range.hi {
+        let opts = PredictOptions {
+            dof: lc.dof,
+            method: lc.method,
+            kinematics: lc.kinematics,
+        };
+        if let Ok(pred) = predict(&lc.case, &opts)
+            && let Outcome::LimitCycles(cs) = pred.outcome
+        {
+            starts.extend(cs.iter().map(|c| CycleStart {
+                parameter: base,
+                amplitude_guess: c.amplitude,
+            }));
+        }
+    }
+    let d = diagram(&family, &range, &starts, &ContinuationOptions::default()).map_err(|e| e.to_string())?;
+    if d.branches.is_empty() {
+        let why = d.failed_starts.first().map_or(String::new(), |f| format!(" ({f})"));
+        return Err(format!(
+            "{}: no branch in {parameter} from {} to {}: no Hopf point in the range and no cycle at the case's value{why}",
+            path.display(),
+            num(units.out(range.lo)),
+            num(units.out(range.hi)),
+        ));
+    }
+    let rec = record(&d, &lc.name, &units);
+    let json_text = serde_json::to_string_pretty(&rec).map_err(|e| e.to_string())? + "\n";
+    if let Some(dir) = out {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
+        let write = |name: &str, text: &str| {
+            let f = dir.join(name);
+            std::fs::write(&f, text).map_err(|e| format!("cannot write {}: {e}", f.display()))
+        };
+        write("branches.csv", &csv_text(&d, &units)?)?;
+        write("branches.json", &json_text)?;
+        write("bifurcation.svg", &svg(&d, &units, &lc.name)?)?;
+    }
+    Ok(if json { json_text } else { table(&d, &units, &lc.name) })
+}

@@ -1,0 +1,133 @@
+//! `wingrock continue`: the JSON contract, the files of `--out`, and bad input.
+
+use crate::support::{fixture, num, run, run_json, temp_case};
+
+#[test]
+fn json_contract_of_a_one_dof_branch_in_cl_p0() {
+    let f = fixture("delta80_derivatives.toml");
+    let v = run_json(&[
+        "continue",
+        f.to_str().unwrap(),
+        "--parameter",
+        "Cl_p0",
+        "--from",
+        "-0.02",
+        "--to",
+        "0.1",
+        "--json",
+    ]);
+    let branches = v["branches"].as_array().expect("branches");
+    // The Hopf branch; the case's own cycle (C_lp0 = 0.05) lies on it and starts no other.
+    assert_eq!(branches.len(), 1, "{v}");
+    let b = &branches[0];
+    assert_eq!(b["end"], "parameter_bound");
+    let pts = b["points"].as_array().unwrap();
+    assert!(pts.len() > 20);
+    for p in pts {
+        let mut keys: Vec<&str> = p.as_object().unwrap().keys().map(String::as_str).collect();
+        keys.sort_unstable();
+        assert_eq!(keys, ["amplitude_deg", "parameter", "period_s", "stable"]);
+        assert_eq!(p["stable"], true);
+        // Eq. 9 is linear in C_lp0: A = 35.29 deg (C_lp0/0.05) (docs/theory.md §4.1); the exact
+        // orbit within the first-order error of ε ≤ 0.05, 0.05 % (docs/theory.md §4.1).
+        let a9 = 35.293 * num(p, "parameter") / 0.05;
+        assert!((num(p, "amplitude_deg") - a9).abs() <= 5e-4 * a9 + 1e-3, "{p}");
+        // P = 2π/Ω = 1.0742 s at every C_lp0.
+        assert!((num(p, "period_s") / 1.0742 - 1.0).abs() < 5e-4, "{p}");
+    }
+    let sp = v["special_points"].as_array().unwrap();
+    assert_eq!(sp.len(), 1);
+    assert_eq!(sp[0]["kind"], "hopf");
+    assert!(num(&sp[0], "parameter").abs() < 1e-9);
+    assert_eq!(num(&sp[0], "amplitude_deg"), 0.0);
+}
+
+#[test]
+fn out_writes_csv_json_and_the_svg() {
+    let f = fixture("delta80_threshold_cycle.toml");
+    let dir = std::env::temp_dir().join(format!("wingrock-cli-continue-{}", std::process::id()));
+    let o = run(&[
+        "continue",
+        f.to_str().unwrap(),
+        "--parameter",
+        "Cl_p0",
+        "--from",
+        "-0.05",
+        "--to",
+        "0.01",
+        "--out",
+        dir.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(dir.join("branches.csv")).unwrap();
+    assert!(csv.starts_with("branch,start,Cl_p0,amplitude_deg,"));
+    // The threshold cycle is unstable (docs/theory.md §4.1): every row says so.
+    assert!(csv.lines().skip(1).all(|l| l.contains(",false,")), "{csv}");
+    let svg = std::fs::read_to_string(dir.join("bifurcation.svg")).unwrap();
+    assert!(svg.starts_with("<svg") && svg.contains("unstable") && svg.contains("Hopf"));
+    let v: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("branches.json")).unwrap()).unwrap();
+    assert!(!v["branches"].as_array().unwrap().is_empty());
+    let text = String::from_utf8(o.stdout).unwrap();
+    assert!(text.contains("special points:") && text.contains("Hopf"), "{text}");
+}
+
+#[test]
+fn three_dof_alpha_branch_starts_from_the_case_cycle() {
+    let f = fixture("flying_wing_3dof.toml");
+    let v = run_json(&[
+        "continue",
+        f.to_str().unwrap(),
+        "--parameter",
+        "alpha_deg",
+        "--from",
+        "20",
+        "--to",
+        "30",
+        "--json",
+    ]);
+    let branches = v["branches"].as_array().unwrap();
+    assert_eq!(branches.len(), 2, "forward and backward from the HB1 cycle at 25 deg");
+    // The start point is the 25 deg cycle: 0.74800 rad = 42.857 deg, 2.42040 s
+    // (docs/validation/core.md, set B, simulation), both branches.
+    for b in branches {
+        let p0 = &b["points"][0];
+        assert!((num(p0, "parameter") - 25.0).abs() < 1e-9);
+        assert!((num(p0, "amplitude_deg") / 42.857 - 1.0).abs() < 1e-4, "{p0}");
+        assert!((num(p0, "period_s") / 2.42040 - 1.0).abs() < 1e-5, "{p0}");
+        assert_eq!(b["end"], "parameter_bound");
+    }
+    assert!(
+        v["first_order"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|f| f["method"] == "hb1")
+    );
+}
+
+#[test]
+fn bad_parameters_are_one_line_errors() {
+    let f = fixture("delta80_derivatives.toml");
+    for (args, want) in [
+        (vec!["--parameter", "Cl_q"], "invalid --parameter Cl_q"),
+        (vec!["--parameter", "alpha"], "expected alpha_deg"),
+        (vec!["--parameter", "Cn_r"], "no effect on the 1-DOF model"),
+        (vec!["--parameter", "Cl_p0", "--from", "0.1", "--to", "0.0"], "range.hi"),
+        (
+            vec!["--parameter", "Cl_p0", "--from", "-0.2", "--to", "-0.1"],
+            "no branch",
+        ),
+    ] {
+        let mut a = vec!["continue", f.to_str().unwrap()];
+        a.extend(args.iter().copied());
+        let o = run(&a);
+        assert!(!o.status.success(), "{a:?}");
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert!(err.contains(want), "{a:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+    let bad = temp_case("continue-bad", "units = \"US\"\n");
+    let o = run(&["continue", bad.to_str().unwrap(), "--parameter", "Cl_p0"]);
+    assert!(!o.status.success());
+}

@@ -1,0 +1,360 @@
+//! One-parameter families of models: what the continuation needs from a model at a parameter
+//! value $\lambda$.
+//!
+//! The continuation works on the Poincaré return map of `wingrock_dynamics::shooting` (section
+//! $\dot\varphi = 0$ at the positive roll peak), so a family supplies the map and its Jacobian,
+//! the orbit measurement, the linear growth rate of the trim (for the Hopf point) and the
+//! first-order cycles that are drawn alongside.
+
+use crate::error::ContinuationError;
+use crate::parameter::Parameter;
+use serde::Serialize;
+use wingrock_asymptotic::{CycleStability, averaging};
+use wingrock_dynamics::{
+    Case, Eq5Roll, Kinematics, PeriodicOrbit, PolynomialRoll, SectionMap, ThreeDof, periodic_orbit_3dof,
+    periodic_orbit_3dof_at, periodic_orbit_roll, periodic_orbit_roll_at, section_coordinates_3dof, section_map_3dof,
+    section_map_roll,
+};
+use wingrock_solver::{
+    AMPLITUDE_MAX, Dof, LinearStability, Method, Outcome, PredictOptions, linear_stability_3dof, linear_stability_roll,
+    predict,
+};
+
+/// The first-order method behind a [`FirstOrderCycle`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FirstOrderMethod {
+    /// 1-DOF Eq. 9 in closed form, or the quadrature averaging of docs/theory.md §2.1 where Eq. 9
+    /// does not apply ($C_{l_0} \ne 0$, exact kinematics, polynomial models): every root.
+    Averaging,
+    /// The paper's 3-DOF Eqs. 19–22, every root of the cubic (docs/theory.md §2.4).
+    Paper,
+    /// The consistent first-harmonic balance HB1 (docs/theory.md §2.5), every root.
+    HarmonicBalance,
+}
+
+/// One first-order limit cycle at one parameter value.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FirstOrderCycle {
+    /// The parameter, internal units.
+    pub parameter: f64,
+    /// First-harmonic roll amplitude, rad.
+    pub amplitude: f64,
+    /// Period, s.
+    pub period: f64,
+    /// The method's stability label.
+    pub stable: bool,
+}
+
+/// A one-parameter family of roll models, as the continuation sees it.
+pub trait Family: Sync {
+    /// The parameter's name (a case key).
+    fn parameter_name(&self) -> &'static str;
+    /// The parameter value of the base case.
+    fn base_value(&self) -> f64;
+    /// Number of section coordinates and the index of the amplitude coordinate (the one that
+    /// deflates the trivial fixed point, `wingrock_dynamics::shooting`).
+    fn section(&self) -> (usize, usize);
+    /// The return map at `lambda` from the section point `u`.
+    fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError>;
+    /// The measured orbit through the (converged) section point `u`.
+    fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError>;
+    /// The periodic orbit nearest a roll amplitude guess (rad) by shooting's own Newton.
+    fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError>;
+    /// The section coordinates of an orbit's `initial_state`.
+    fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64>;
+    /// A section point of roll amplitude `amplitude` near the trim (a start near a Hopf point).
+    fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError>;
+    /// The largest real part of an oscillatory (complex) eigenvalue pair of the trim, 1/s, or
+    /// `None` if the trim has none: its zeros are the Hopf points.
+    fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError>;
+    /// Every first-order cycle at `lambda`, by method.
+    fn first_order(&self, lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)>;
+}
+
+fn oscillatory_growth(s: &LinearStability) -> Option<f64> {
+    s.eigenvalues
+        .iter()
+        .filter(|e| e.1 != 0.0)
+        .map(|e| e.0)
+        .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))))
+}
+
+/// A derivative-set [`Case`] with one [`Parameter`] free, 1-DOF (Eq. 5) or 3-DOF (Eqs. 12–14).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CaseFamily {
+    /// The base case.
+    pub case: Case,
+    /// The free parameter.
+    pub parameter: Parameter,
+    /// Model.
+    pub dof: Dof,
+    /// Sideslip (1-DOF) or gravity (3-DOF) kinematics.
+    pub kinematics: Kinematics,
+    /// With [`Parameter::Alpha`], θ = α at every point (the CLI's default when the case sets no
+    /// `theta_deg`).
+    pub theta_follows_alpha: bool,
+}
+
+impl CaseFamily {
+    /// The family of `case` in `parameter`; θ follows α when the case has θ = α.
+    pub fn new(case: Case, parameter: Parameter, dof: Dof, kinematics: Kinematics) -> Result<Self, ContinuationError> {
+        if dof == Dof::One && !parameter.acts_on_1dof() {
+            return Err(ContinuationError::ParameterWithoutEffect {
+                name: parameter.key(),
+                dof: 1,
+            });
+        }
+        Ok(Self {
+            case,
+            parameter,
+            dof,
+            kinematics,
+            theta_follows_alpha: case.flight.theta == case.flight.alpha_s,
+        })
+    }
+
+    /// The validated case at `lambda`.
+    pub fn case_at(&self, lambda: f64) -> Result<Case, ContinuationError> {
+        let c = self.parameter.set(&self.case, lambda, self.theta_follows_alpha);
+        match self.dof {
+            Dof::One => c.validate_1dof()?,
+            Dof::Three => c.validate_3dof()?,
+        }
+        Ok(c)
+    }
+
+    fn roll(&self, lambda: f64) -> Result<Eq5Roll, ContinuationError> {
+        Ok(Eq5Roll::from_case(&self.case_at(lambda)?, self.kinematics))
+    }
+
+    fn three(&self, lambda: f64) -> Result<ThreeDof, ContinuationError> {
+        Ok(ThreeDof::from_case(&self.case_at(lambda)?, self.kinematics))
+    }
+}
+
+impl Family for CaseFamily {
+    fn parameter_name(&self) -> &'static str {
+        self.parameter.key()
+    }
+    fn base_value(&self) -> f64 {
+        self.parameter.get(&self.case)
+    }
+    fn section(&self) -> (usize, usize) {
+        match self.dof {
+            Dof::One => (1, 0),
+            Dof::Three => {
+                let (sec, amp) = section_coordinates_3dof(&ThreeDof::from_case(&self.case, self.kinematics));
+                (sec.len(), sec.iter().position(|&i| i == amp).unwrap_or(0))
+            }
+        }
+    }
+    fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
+        Ok(match self.dof {
+            Dof::One => section_map_roll(&self.roll(lambda)?, u.first().copied().unwrap_or(f64::NAN))?,
+            Dof::Three => section_map_3dof(&self.three(lambda)?, u)?,
+        })
+    }
+    fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(match self.dof {
+            Dof::One => periodic_orbit_roll_at(&self.roll(lambda)?, u.first().copied().unwrap_or(f64::NAN))?,
+            Dof::Three => periodic_orbit_3dof_at(&self.three(lambda)?, u)?,
+        })
+    }
+    fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(match self.dof {
+            Dof::One => periodic_orbit_roll(&self.roll(lambda)?, amplitude_guess)?,
+            Dof::Three => periodic_orbit_3dof(&self.three(lambda)?, amplitude_guess, None)?,
+        })
+    }
+    fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
+        match self.dof {
+            Dof::One => vec![orbit.initial_state[0]],
+            Dof::Three => {
+                let (sec, _) = section_coordinates_3dof(&ThreeDof::from_case(&self.case, self.kinematics));
+                let y = &orbit.initial_state;
+                // initial_state is [β, φ, p, ψ, ψ̇]; the reduced index 3 (ψ̇) is y[4].
+                sec.iter().map(|&i| if i == 3 { y[4] } else { y[i] }).collect()
+            }
+        }
+    }
+    fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
+        match self.dof {
+            Dof::One => Ok(vec![amplitude]),
+            Dof::Three => {
+                let m = self.three(lambda)?;
+                let (sec, _) = section_coordinates_3dof(&m);
+                // The in-phase sideslip of Eq. 12 (β ≈ Ȳ_p φ, the paper's start G_0); the
+                // corrector's Newton finds the true mode ratio (near the trim the map is linear).
+                let z = [m.barred.y_p * amplitude, amplitude, 0.0, 0.0];
+                Ok(sec.iter().map(|&i| z[i]).collect())
+            }
+        }
+    }
+    fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
+        match self.dof {
+            Dof::One => {
+                let m = self.roll(lambda)?;
+                let phi_guess = -m.l0 / (m.sin_alpha * m.l_beta);
+                let (_, s) = linear_stability_roll(&m, phi_guess)?;
+                Ok(oscillatory_growth(&s))
+            }
+            Dof::Three => {
+                let m = self.three(lambda)?;
+                Ok(oscillatory_growth(&linear_stability_3dof(&m.barred)?))
+            }
+        }
+    }
+    fn first_order(&self, lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {
+        let Ok(case) = self.case_at(lambda) else {
+            return Vec::new();
+        };
+        let methods: &[(Method, FirstOrderMethod)] = match self.dof {
+            Dof::One => &[(Method::Paper, FirstOrderMethod::Averaging)],
+            Dof::Three => &[
+                (Method::Paper, FirstOrderMethod::Paper),
+                (Method::HarmonicBalance, FirstOrderMethod::HarmonicBalance),
+            ],
+        };
+        let mut out = Vec::new();
+        for &(method, label) in methods {
+            let opts = PredictOptions {
+                dof: self.dof,
+                method,
+                kinematics: self.kinematics,
+            };
+            if let Ok(p) = predict(&case, &opts)
+                && let Outcome::LimitCycles(cycles) = p.outcome
+            {
+                out.extend(cycles.iter().map(|c| {
+                    (
+                        label,
+                        FirstOrderCycle {
+                            parameter: lambda,
+                            amplitude: c.amplitude,
+                            period: c.period,
+                            stable: c.stable,
+                        },
+                    )
+                }));
+            }
+        }
+        out
+    }
+}
+
+/// The coefficient of a [`PolynomialRoll`] to continue in (the field of the same name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PolynomialCoefficient {
+    /// $a_1$ (stiffness).
+    Phi,
+    /// $a_2$ (linear damping).
+    PhiDot,
+    /// $a_3$.
+    Phi3,
+    /// $a_4$.
+    AbsPhiPhiDot,
+    /// $a_5$.
+    AbsPhiDotPhiDot,
+    /// $a_6$.
+    Phi2PhiDot,
+    /// $a_7$.
+    PhiPhiDot2,
+}
+
+/// A [`PolynomialRoll`] with one coefficient free.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolynomialFamily {
+    /// The base model.
+    pub model: PolynomialRoll,
+    /// The free coefficient.
+    pub coefficient: PolynomialCoefficient,
+}
+
+impl PolynomialFamily {
+    /// The model at `lambda`.
+    pub fn model_at(&self, lambda: f64) -> PolynomialRoll {
+        let mut m = self.model;
+        *self.slot(&mut m) = lambda;
+        m
+    }
+    fn slot<'a>(&self, m: &'a mut PolynomialRoll) -> &'a mut f64 {
+        match self.coefficient {
+            PolynomialCoefficient::Phi => &mut m.phi,
+            PolynomialCoefficient::PhiDot => &mut m.phi_dot,
+            PolynomialCoefficient::Phi3 => &mut m.phi3,
+            PolynomialCoefficient::AbsPhiPhiDot => &mut m.absphi_phidot,
+            PolynomialCoefficient::AbsPhiDotPhiDot => &mut m.absphidot_phidot,
+            PolynomialCoefficient::Phi2PhiDot => &mut m.phi2_phidot,
+            PolynomialCoefficient::PhiPhiDot2 => &mut m.phi_phidot2,
+        }
+    }
+}
+
+impl Family for PolynomialFamily {
+    fn parameter_name(&self) -> &'static str {
+        match self.coefficient {
+            PolynomialCoefficient::Phi => "phi",
+            PolynomialCoefficient::PhiDot => "phi_dot",
+            PolynomialCoefficient::Phi3 => "phi3",
+            PolynomialCoefficient::AbsPhiPhiDot => "absphi_phidot",
+            PolynomialCoefficient::AbsPhiDotPhiDot => "absphidot_phidot",
+            PolynomialCoefficient::Phi2PhiDot => "phi2_phidot",
+            PolynomialCoefficient::PhiPhiDot2 => "phi_phidot2",
+        }
+    }
+    fn base_value(&self) -> f64 {
+        let mut m = self.model;
+        *self.slot(&mut m)
+    }
+    fn section(&self) -> (usize, usize) {
+        (1, 0)
+    }
+    fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
+        Ok(section_map_roll(
+            &self.model_at(lambda),
+            u.first().copied().unwrap_or(f64::NAN),
+        )?)
+    }
+    fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(periodic_orbit_roll_at(
+            &self.model_at(lambda),
+            u.first().copied().unwrap_or(f64::NAN),
+        )?)
+    }
+    fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(periodic_orbit_roll(&self.model_at(lambda), amplitude_guess)?)
+    }
+    fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
+        vec![orbit.initial_state[0]]
+    }
+    fn small_orbit_guess(&self, _lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
+        Ok(vec![amplitude])
+    }
+    fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
+        let m = self.model_at(lambda);
+        let (_, s) = linear_stability_roll(&m, 0.0)?;
+        Ok(oscillatory_growth(&s))
+    }
+    fn first_order(&self, lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {
+        let m = self.model_at(lambda);
+        averaging::limit_cycles(&m, AMPLITUDE_MAX)
+            .map(|cycles| {
+                cycles
+                    .iter()
+                    .map(|c| {
+                        (
+                            FirstOrderMethod::Averaging,
+                            FirstOrderCycle {
+                                parameter: lambda,
+                                amplitude: c.amplitude,
+                                period: c.period,
+                                stable: c.stability == CycleStability::Stable,
+                            },
+                        )
+                    })
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}

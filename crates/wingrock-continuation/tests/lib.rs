@@ -1,0 +1,2 @@
+//! The integration tests of `wingrock-continuation`, one binary.
+mod validation;

@@ -1,0 +1,326 @@
+//! Continuation against the closed forms, the quadrature averaging and HB1.
+//!
+//! Tolerances are those measured for the first-order theory (docs/theory.md §4.1 for 1-DOF,
+//! §4.2 for HB1), never the program's own output.
+
+use std::f64::consts::PI;
+use wingrock_asymptotic::{averaging, closed_form};
+use wingrock_continuation::*;
+use wingrock_dynamics::reference_cases::{delta80_spec_4_1, flying_wing_76_300fps};
+use wingrock_dynamics::{Case, Eq5Roll, Kinematics, PolynomialRoll};
+use wingrock_solver::{Dof, Method, Outcome, PredictOptions, predict};
+
+/// docs/theory.md §4.1, "Tolerances a test can assert": first-order amplitude and period
+/// errors against the exact orbit by ε = L_p0/Ω.
+fn first_order_tolerance(epsilon: f64) -> f64 {
+    let e = epsilon.abs();
+    if e <= 0.1 {
+        5e-4
+    } else if e <= 0.3 {
+        3e-3
+    } else {
+        3e-2
+    }
+}
+
+fn roll_family(case: Case, key: &str) -> CaseFamily {
+    CaseFamily::new(case, Parameter::from_key(key).unwrap(), Dof::One, Kinematics::Paper).unwrap()
+}
+
+/// Every point of `branch` against Eq. 9 at its parameter, within the §4.1 tolerance of its ε.
+fn assert_matches_eq9(fam: &CaseFamily, branch: &Branch, expect_stable: bool) {
+    assert!(branch.points.len() > 20, "{} points", branch.points.len());
+    let (mut wa, mut wt, mut we) = (0.0f64, 0.0f64, 0.0f64);
+    for p in &branch.points {
+        let m = Eq5Roll::from_case(&fam.case_at(p.parameter).unwrap(), Kinematics::Paper);
+        let c = closed_form::limit_cycle(&m).unwrap();
+        let tol = first_order_tolerance(c.epsilon);
+        let (ea, et) = (p.amplitude / c.amplitude - 1.0, p.period / c.period - 1.0);
+        assert!(
+            ea.abs() <= tol,
+            "{} = {}: A {} against Eq. 9 {} ({ea:e})",
+            fam.parameter.key(),
+            p.parameter,
+            p.amplitude,
+            c.amplitude
+        );
+        assert!(
+            et.abs() <= tol,
+            "{} = {}: T {} against {} ({et:e})",
+            fam.parameter.key(),
+            p.parameter,
+            p.period,
+            c.period
+        );
+        assert_eq!(p.stable, expect_stable, "stability at {}", p.parameter);
+        // One multiplier (planar flow), real and positive; stable iff below 1.
+        assert_eq!(p.multipliers.len(), 1);
+        assert!(p.multipliers[0].1 == 0.0 && p.multipliers[0].0 > 0.0);
+        (wa, wt, we) = (wa.max(ea.abs()), wt.max(et.abs()), we.max(c.epsilon.abs()));
+    }
+    eprintln!(
+        "1-DOF {} branch ({:?}, {} points, eps <= {we:.3}): worst |A/A_Eq9 - 1| = {wa:.2e}, |T/T_Eq8 - 1| = {wt:.2e}",
+        fam.parameter.key(),
+        branch.start,
+        branch.points.len()
+    );
+}
+
+#[test]
+fn one_dof_branch_in_cl_p0_matches_eq9_from_the_hopf_point() {
+    let fam = roll_family(delta80_spec_4_1(), "Cl_p0");
+    let range = ParameterRange::new(-0.02, 0.12).unwrap();
+    let d = diagram(&fam, &range, &[], &ContinuationOptions::default()).unwrap();
+    // The linear onset of Eq. 5 is L_p0 = 0, i.e. C_lp0 = 0 exactly; the bisection stops at
+    // 1e-12 of the range; the trim's damping comes from a central difference in the rate with
+    // h = 1e-7 rad/s (wingrock_solver::linear_stability_roll), which reads L_pp|p|p as
+    // L_pp h: an offset of |L_pp| h/(L_p0/C_lp0) = 0.0085e-7/2.414 = 3.5e-10 in C_lp0.
+    let hopf: Vec<_> = d
+        .special_points
+        .iter()
+        .filter(|s| s.kind == SpecialKind::Hopf)
+        .collect();
+    assert_eq!(hopf.len(), 1);
+    assert!(hopf[0].parameter.abs() < 5e-10, "{}", hopf[0].parameter);
+    assert_eq!(d.branches.len(), 1);
+    let b = &d.branches[0];
+    assert_eq!(b.start, BranchStart::Hopf);
+    assert_matches_eq9(&fam, b, true);
+    // A = 0.616 (C_lp0/0.05) reaches π/2 at C_lp0 = 0.1275 > 0.12: the range ends the branch.
+    assert_eq!(b.end, BranchEnd::ParameterBound { parameter: 0.12 });
+    assert!(
+        d.special_points.iter().all(|s| s.kind == SpecialKind::Hopf),
+        "{:?}",
+        d.special_points
+    );
+    // Eq. 9 is drawn alongside: one stable root for C_lp0 > 0, none below.
+    let fo = &d.first_order[0];
+    assert_eq!(fo.method, FirstOrderMethod::Averaging);
+    assert!(fo.points.iter().all(|c| c.parameter > 0.0 && c.stable));
+}
+
+#[test]
+fn one_dof_branch_ends_over_pi_over_2_when_the_range_allows() {
+    let fam = roll_family(delta80_spec_4_1(), "Cl_p0");
+    let range = ParameterRange::new(-0.02, 0.2).unwrap();
+    let b = continue_from_hopf(&fam, 0.0, &range, &ContinuationOptions::default()).unwrap();
+    match b.end {
+        // Eq. 9 reaches π/2 at C_lp0 = 0.05 (π/2)/0.61598 = 0.1275; the exact orbit within 0.05 %.
+        BranchEnd::AmplitudeOverLimit { parameter, amplitude } => {
+            assert!(amplitude > PI / 2.0);
+            assert!((parameter / 0.1275 - 1.0).abs() < 0.02, "{parameter}");
+        }
+        e => panic!("{e:?}"),
+    }
+    assert!(b.points.iter().all(|p| p.amplitude <= PI / 2.0));
+}
+
+#[test]
+fn subcritical_threshold_branch_is_unstable_and_matches_eq9() {
+    // docs/theory.md §4.1's unstable cycle: C_lp0 = -0.02, C_lpβ = +0.3, C_lpp = 0, A = π/10.
+    let mut case = delta80_spec_4_1();
+    case.derivatives.cl_p0 = -0.02;
+    case.derivatives.cl_pbeta = 0.3;
+    case.derivatives.cl_pp = 0.0;
+    let fam = roll_family(case, "Cl_p0");
+    let range = ParameterRange::new(-0.08, 0.01).unwrap();
+    let [fwd, back] = continue_from_cycle(&fam, -0.02, 0.3, &range, &ContinuationOptions::default()).unwrap();
+    // From the threshold cycle toward C_lp0 → 0 the amplitude falls to the Hopf point.
+    assert!(
+        matches!(fwd.end, BranchEnd::ReturnedToTrim { parameter } if parameter.abs() < 2e-4),
+        "{:?}",
+        fwd.end
+    );
+    assert_matches_eq9(&fam, &fwd, false);
+    assert_matches_eq9(&fam, &back, false);
+    // The start is the π/10 cycle, shot to 2e-8 rad (docs/validation/core.md).
+    assert!((fwd.points[0].amplitude - PI / 10.0).abs() < 1e-4 * PI / 10.0);
+}
+
+/// A subcritical Hopf with a fold: $\ddot\varphi = -\varphi + a_2\dot\varphi + a_4|\varphi|\dot\varphi +
+/// a_6\varphi^2\dot\varphi$ with $a_4 = 0.05 > 0$ (destabilising) and $a_6 = -0.1$ (stabilising).
+/// Averaged, $F(a) = (a/2)[a_2 + (4a/3\pi)a_4 + a_6a^2/4]$: an unstable cycle born at $a_2 = 0$,
+/// turning where $a_2 = -(4a/3\pi)a_4 - a_6a^2/4$ is least, $a = 8a_4/(3\pi|a_6|) = 0.4244$.
+#[test]
+fn fold_of_a_subcritical_polynomial_model_matches_the_quadrature_averaging_fold() {
+    let model = PolynomialRoll {
+        phi: -1.0,
+        absphi_phidot: 0.05,
+        phi2_phidot: -0.1,
+        ..Default::default()
+    };
+    let fam = PolynomialFamily {
+        model,
+        coefficient: PolynomialCoefficient::PhiDot,
+    };
+    let range = ParameterRange::new(-0.01, 0.01).unwrap();
+    let d = diagram(&fam, &range, &[], &ContinuationOptions::default()).unwrap();
+    let folds: Vec<_> = d
+        .special_points
+        .iter()
+        .filter(|s| s.kind == SpecialKind::Fold)
+        .collect();
+    assert_eq!(folds.len(), 1, "{:?}", d.special_points);
+    // The quadrature averaging's fold, independently: a_2(a) = -2F(a; a_2 = 0)/a is the
+    // parameter of the averaged cycle of amplitude a; its minimum is the fold. Golden section.
+    let a2_of = |a: f64| {
+        let m = fam.model_at(0.0);
+        -2.0 * averaging::averaged_rates(&m, a).unwrap().amplitude_rate / a
+    };
+    let (mut lo, mut hi) = (0.05, 1.2);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..100 {
+        let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if a2_of(x1) < a2_of(x2) { hi = x2 } else { lo = x1 }
+    }
+    let (a_fold, a2_fold) = (0.5 * (lo + hi), a2_of(0.5 * (lo + hi)));
+    eprintln!(
+        "fold: averaging a = {a_fold}, a2 = {a2_fold}; continuation {:?}",
+        d.special_points
+    );
+    // The closed form above agrees with the quadrature to rounding (docs/theory.md §2.1).
+    assert!((a_fold - 8.0 * 0.05 / (3.0 * PI * 0.1)).abs() < 1e-6);
+    // ε = (size of the balanced damping terms)/Ω = (4a/3π)a_4 = 0.009 ≤ 0.1, so the §4.1
+    // first-order tolerance is 0.05 % in amplitude. The fold parameter is a difference of
+    // two such terms; its first-order error is bounded by the same fraction of their size.
+    let term = 4.0 * a_fold / (3.0 * PI) * 0.05;
+    let f = folds[0];
+    assert!(
+        (f.amplitude / a_fold - 1.0).abs() <= 5e-4,
+        "fold A {} against {}",
+        f.amplitude,
+        a_fold
+    );
+    assert!(
+        (f.parameter - a2_fold).abs() <= 5e-4 * term,
+        "fold a2 {} against {}",
+        f.parameter,
+        a2_fold
+    );
+    // Unstable below the fold, stable above it: the one multiplier crosses +1 there.
+    let b = &d.branches[0];
+    for p in &b.points {
+        assert_eq!(
+            p.stable,
+            p.amplitude > f.amplitude,
+            "A = {} mu = {:?}",
+            p.amplitude,
+            p.multipliers
+        );
+    }
+    assert_eq!(d.first_order[0].method, FirstOrderMethod::Averaging);
+}
+
+#[test]
+fn three_dof_branch_in_alpha_matches_hb1_within_one_percent() {
+    let case = flying_wing_76_300fps();
+    let fam = CaseFamily::new(case, Parameter::Alpha, Dof::Three, Kinematics::Paper).unwrap();
+    // The range takes in the linear onset (the 4×4 trim eigenvalues cross at α ≈ 51°), so the
+    // branch from the Hopf point and the one through the 25° cycle must be the same one.
+    let range = ParameterRange::new(15f64.to_radians(), 55f64.to_radians()).unwrap();
+    let start = CycleStart {
+        parameter: 25f64.to_radians(),
+        amplitude_guess: 0.75,
+    };
+    let d = diagram(&fam, &range, &[start], &ContinuationOptions::default()).unwrap();
+    assert!(d.failed_starts.is_empty(), "{:?}", d.failed_starts);
+    assert_eq!(d.branches.len(), 1, "the 25 deg cycle lies on the Hopf branch");
+    assert_eq!(d.branches[0].start, BranchStart::Hopf);
+    assert!(
+        matches!(d.branches[0].end, BranchEnd::AmplitudeOverLimit { .. }),
+        "{:?}",
+        d.branches[0].end
+    );
+    let mut compared = 0;
+    let mut worst = 0.0f64;
+    let mut worst_t = 0.0f64;
+    for b in &d.branches {
+        for p in &b.points {
+            let opts = PredictOptions {
+                dof: Dof::Three,
+                method: Method::HarmonicBalance,
+                kinematics: Kinematics::Paper,
+            };
+            let Ok(pred) = predict(&fam.case_at(p.parameter).unwrap(), &opts) else {
+                continue;
+            };
+            let Outcome::LimitCycles(cs) = pred.outcome else {
+                continue;
+            };
+            let c = cs
+                .iter()
+                .min_by(|x, y| {
+                    (x.amplitude - p.amplitude)
+                        .abs()
+                        .total_cmp(&(y.amplitude - p.amplitude).abs())
+                })
+                .unwrap();
+            // docs/theory.md §4.2: HB1 within 1 % in amplitude and 0.1 % in period of the
+            // simulated cycle; the solver tests assert 1 % and 0.2 %.
+            let (ea, et) = (p.amplitude / c.amplitude - 1.0, p.period / c.period - 1.0);
+            assert!(
+                ea.abs() <= 1e-2,
+                "alpha {} deg: A {} HB1 {}",
+                p.parameter.to_degrees(),
+                p.amplitude,
+                c.amplitude
+            );
+            assert!(
+                et.abs() <= 2e-3,
+                "alpha {} deg: T {} HB1 {}",
+                p.parameter.to_degrees(),
+                p.period,
+                c.period
+            );
+            assert_eq!(p.stable, c.stable, "alpha {} deg", p.parameter.to_degrees());
+            compared += 1;
+            worst = worst.max(ea.abs());
+            worst_t = worst_t.max(et.abs());
+        }
+    }
+    eprintln!(
+        "3-DOF alpha branch: {compared} points against HB1, worst amplitude error {worst:.2e}, period {worst_t:.2e}"
+    );
+    assert!(compared > 40, "{compared}");
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    assert!(matches!(
+        ParameterRange::new(1.0, 0.5),
+        Err(ContinuationError::InvalidInput { field: "range.hi", .. })
+    ));
+    assert!(matches!(
+        ParameterRange::new(f64::NAN, 0.5),
+        Err(ContinuationError::InvalidInput { field: "range.lo", .. })
+    ));
+    assert!(matches!(
+        Parameter::from_key("Cl_q"),
+        Err(ContinuationError::UnknownParameter { .. })
+    ));
+    assert!(matches!(
+        CaseFamily::new(
+            delta80_spec_4_1(),
+            Parameter::from_key("Cn_r").unwrap(),
+            Dof::One,
+            Kinematics::Paper
+        ),
+        Err(ContinuationError::ParameterWithoutEffect { .. })
+    ));
+    let fam = roll_family(delta80_spec_4_1(), "Cl_p0");
+    let range = ParameterRange::new(-0.02, 0.12).unwrap();
+    let opts = ContinuationOptions {
+        ds_min: f64::NAN,
+        ..Default::default()
+    };
+    assert!(matches!(
+        continue_from_hopf(&fam, 0.0, &range, &opts),
+        Err(ContinuationError::InvalidInput {
+            field: "options.ds_min",
+            ..
+        })
+    ));
+    assert!(continue_from_cycle(&fam, 0.5, 0.3, &range, &ContinuationOptions::default()).is_err());
+    // No cycle near the guess: C_lp0 < 0 with stabilising nonlinear damping decays.
+    assert!(continue_from_cycle(&fam, -0.01, 0.3, &range, &ContinuationOptions::default()).is_err());
+}
