@@ -251,6 +251,139 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     Ok(())
 }
 
+/// Continuation (docs/continuation.md): the exact branch against Eq. 9, the averaging fold and
+/// HB1, each row the worst point of a whole branch.
+fn continuation_rows(rows: &mut Vec<Row>) -> Result<(), String> {
+    use wingrock_asymptotic::closed_form;
+    use wingrock_continuation::{
+        CaseFamily, ContinuationOptions, CycleStart, Parameter, ParameterRange, PolynomialCoefficient,
+        PolynomialFamily, SpecialKind, diagram,
+    };
+    let err = |e: wingrock_continuation::ContinuationError| e.to_string();
+    let defaults = ContinuationOptions::default();
+
+    // 1-DOF in C_lp0 from the Hopf point: ε = L_p0/Ω ≤ 0.05 on the branch, so the first-order
+    // tolerance is 0.05 % (docs/theory.md §4.1, ε ≤ 0.1).
+    for (text, name, lo, hi) in [
+        (DELTA80, "delta80_derivatives.toml", -0.02, 0.12),
+        (THRESHOLD, "delta80_threshold_cycle.toml", -0.08, 0.01),
+    ] {
+        let cf = case(text, name)?;
+        let base = cf.case_at(cf.alphas_deg[0]).map_err(|e| e.0)?;
+        let fam = CaseFamily::new(
+            base,
+            Parameter::from_key("Cl_p0").map_err(err)?,
+            Dof::One,
+            Kinematics::Paper,
+        )
+        .map_err(err)?;
+        let range = ParameterRange::new(lo, hi).map_err(err)?;
+        let d = diagram(&fam, &range, &[], &defaults).map_err(err)?;
+        let (mut worst, mut n, mut eps) = (0.0f64, 0, 0.0f64);
+        for p in d.branches.iter().flat_map(|b| &b.points) {
+            let m = Eq5Roll::from_case(&fam.case_at(p.parameter).map_err(err)?, Kinematics::Paper);
+            let c = closed_form::limit_cycle(&m).map_err(|e| e.to_string())?;
+            worst = worst.max(rel(p.amplitude, c.amplitude));
+            eps = eps.max(c.epsilon.abs());
+            n += 1;
+        }
+        rows.push(judged(
+            &format!(
+                "continuation in C_lp0 from the Hopf point: {n} exact cycles against Eq. 9 (eps <= {eps:.3}), worst"
+            ),
+            name,
+            "Eq. 9 at each C_lp0".into(),
+            format!("{} branch(es)", d.branches.len()),
+            worst,
+            5e-4,
+            "",
+        ));
+    }
+
+    // The fold of the subcritical polynomial model of docs/validation/continuation.md against the
+    // quadrature averaging's: a_2(a) = -2F(a; a_2 = 0)/a, least at the fold.
+    let model = PolynomialRoll {
+        phi: -1.0,
+        absphi_phidot: 0.05,
+        phi2_phidot: -0.1,
+        ..Default::default()
+    };
+    let fam = PolynomialFamily {
+        model,
+        coefficient: PolynomialCoefficient::PhiDot,
+    };
+    let d = diagram(&fam, &ParameterRange::new(-0.01, 0.01).map_err(err)?, &[], &defaults).map_err(err)?;
+    let fold = d
+        .special_points
+        .iter()
+        .find(|s| s.kind == SpecialKind::Fold)
+        .ok_or("continuation found no fold")?;
+    let a2_of = |a: f64| -> Result<f64, String> {
+        let r = averaging::averaged_rates(&fam.model_at(0.0), a).map_err(|e| e.to_string())?;
+        Ok(-2.0 * r.amplitude_rate / a)
+    };
+    let (mut lo, mut hi) = (0.05, 1.2);
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    for _ in 0..100 {
+        let (x1, x2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if a2_of(x1)? < a2_of(x2)? {
+            hi = x2;
+        } else {
+            lo = x1;
+        }
+    }
+    let a_fold = 0.5 * (lo + hi);
+    rows.push(judged(
+        "continuation: fold amplitude of a subcritical polynomial model against quadrature averaging",
+        "(constructed, docs/validation/continuation.md)",
+        format!("{a_fold:.6} rad"),
+        format!("{:.6} rad", fold.amplitude),
+        rel(fold.amplitude, a_fold),
+        5e-4,
+        "",
+    ));
+
+    // 3-DOF in α through the 25° cycle: HB1 within 1 % of the exact cycle (docs/theory.md §4.2).
+    let fw = case(FLYING_WING, "flying_wing_3dof.toml")?;
+    let base = fw.case_at(25.0).map_err(|e| e.0)?;
+    let fam = CaseFamily::new(base, Parameter::Alpha, Dof::Three, Kinematics::Paper).map_err(err)?;
+    let range = ParameterRange::new(15f64.to_radians(), 55f64.to_radians()).map_err(err)?;
+    let start = CycleStart {
+        parameter: 25f64.to_radians(),
+        amplitude_guess: 0.75,
+    };
+    let d = diagram(&fam, &range, &[start], &defaults).map_err(err)?;
+    let (mut worst, mut n) = (0.0f64, 0);
+    let hb = PredictOptions {
+        dof: Dof::Three,
+        method: wingrock_solver::Method::HarmonicBalance,
+        kinematics: Kinematics::Paper,
+    };
+    for p in d.branches.iter().flat_map(|b| &b.points) {
+        let Ok(pred) = predict(&fam.case_at(p.parameter).map_err(err)?, &hb) else {
+            continue;
+        };
+        if let Some(c) = pred.outcome.cycles().iter().min_by(|x, y| {
+            (x.amplitude - p.amplitude)
+                .abs()
+                .total_cmp(&(y.amplitude - p.amplitude).abs())
+        }) {
+            worst = worst.max(rel(p.amplitude, c.amplitude));
+            n += 1;
+        }
+    }
+    rows.push(judged(
+        &format!("continuation in alpha (15-55 deg): {n} exact 3-DOF cycles against HB1, worst"),
+        "flying_wing_3dof.toml",
+        "HB1 at each alpha".into(),
+        format!("{} branch(es)", d.branches.len()),
+        worst,
+        1e-2,
+        "",
+    ));
+    Ok(())
+}
+
 /// The outer iteration (docs/theory.md §3) and the sweep on user derivatives.
 fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     for (reading, reference, label) in [
@@ -456,6 +589,7 @@ fn markdown(rows: &[Row]) -> String {
 fn section() -> Result<(String, bool), String> {
     let mut rows = Vec::new();
     core_rows(&mut rows)?;
+    continuation_rows(&mut rows)?;
     iteration_rows(&mut rows)?;
     literature_rows(&mut rows)?;
     geometry_rows(&mut rows)?;
