@@ -94,6 +94,7 @@ struct RawCase {
     flight: Option<RawFlight>,
     derivatives: Option<RawDerivatives>,
     model: Option<RawModel>,
+    uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
 }
 
 /// The `[reference]` table (shared with the sweep cases).
@@ -187,6 +188,8 @@ pub struct CaseFile {
     pub kinematics: Kinematics,
     /// Angles of attack, deg, in file order.
     pub alphas_deg: Vec<f64>,
+    /// The `[uncertainty]` table (docs/uncertainty.md), checked when it is used.
+    pub uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
     /// Pitch attitude override, deg (None: θ = α).
     theta_deg: Option<f64>,
     speed: f64,
@@ -303,12 +306,16 @@ impl CaseFile {
         };
         let derivatives = derivatives(&d, dof)?;
 
+        if let Some(u) = &raw.uncertainty {
+            wingrock_sweep::uncertainty::validate(u).map_err(|e| CaseError(e.to_string()))?;
+        }
         let cf = Self {
             name: raw.name.unwrap_or_else(|| default_name.to_string()),
             dof,
             method,
             kinematics,
             alphas_deg,
+            uncertainty: raw.uncertainty,
             theta_deg,
             speed,
             density,

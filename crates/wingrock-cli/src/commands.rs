@@ -78,6 +78,7 @@ impl PredictRecord {
             reason: None,
             roots: cycles.iter().map(|c| cycle_record(c, three)).collect(),
             origin_stable,
+            uncertainty: None,
         }
     }
 
@@ -106,6 +107,7 @@ impl PredictRecord {
             reason: Some(reason),
             roots: Vec::new(),
             origin_stable,
+            uncertainty: None,
         }
     }
 }
@@ -145,7 +147,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
             }
         };
         let origin_stable = p.onset.as_ref().map(|o| o.origin_stable);
-        let rec = match &p.outcome {
+        let mut rec = match &p.outcome {
             Outcome::LimitCycles(cycles) => {
                 PredictRecord::with_cycles(alpha_deg, cf.dof.number(), method, cycles, origin_stable)
             }
@@ -153,6 +155,17 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
                 PredictRecord::without_cycle(alpha_deg, cf.dof.number(), method, reason.to_string(), origin_stable)
             }
         };
+        // The band is a JSON field only: the table stays the nominal prediction.
+        if json && let Some(spec) = &cf.uncertainty {
+            let band = cf
+                .case_at(alpha_deg)
+                .map_err(|e| e.to_string())
+                .and_then(|case| {
+                    wingrock_sweep::uncertainty::monte_carlo(&case, spec, &opts).map_err(|e| e.to_string())
+                })
+                .map_err(|e| format!("{}: alpha = {alpha_deg} deg: [uncertainty]: {e}", path.display()))?;
+            rec.uncertainty = Some(crate::output::UncertaintyRecord::from_band(&band));
+        }
         records.push(rec);
     }
     if json {

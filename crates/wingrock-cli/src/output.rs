@@ -106,6 +106,70 @@ pub struct PredictRecord {
     /// Whether the trim point (the origin) is stable to small disturbances.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub origin_stable: Option<bool>,
+    /// The Monte Carlo band of the case's `[uncertainty]` table (docs/uncertainty.md).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub uncertainty: Option<UncertaintyRecord>,
+}
+
+/// The `uncertainty` object of a per-α record: quantiles among the samples with wing rock.
+#[derive(Debug, Clone, Serialize)]
+pub struct UncertaintyRecord {
+    /// Monte Carlo samples drawn.
+    pub samples: usize,
+    /// Fraction of the samples with a stable limit cycle.
+    pub probability_wing_rock: f64,
+    /// 5 % amplitude quantile, deg (null without wing rock in any sample).
+    pub amplitude_deg_q05: Option<f64>,
+    /// Median amplitude, deg.
+    pub amplitude_deg_q50: Option<f64>,
+    /// 95 % amplitude quantile, deg.
+    pub amplitude_deg_q95: Option<f64>,
+    /// 5 % period quantile, s.
+    pub period_s_q05: Option<f64>,
+    /// Median period, s.
+    pub period_s_q50: Option<f64>,
+    /// 95 % period quantile, s.
+    pub period_s_q95: Option<f64>,
+    /// The delta-method band (1-DOF Eq. 9 only): 5 % and 95 % amplitude, deg, and period, s.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub delta_method: Option<DeltaRecord>,
+}
+
+/// The first-order (delta-method) band of docs/theory.md §5.7.
+#[derive(Debug, Clone, Serialize)]
+pub struct DeltaRecord {
+    /// A − 1.645 σ_A, deg.
+    pub amplitude_deg_q05: f64,
+    /// A + 1.645 σ_A, deg.
+    pub amplitude_deg_q95: f64,
+    /// P − 1.645 σ_P, s.
+    pub period_s_q05: f64,
+    /// P + 1.645 σ_P, s.
+    pub period_s_q95: f64,
+}
+
+impl UncertaintyRecord {
+    /// The record of a library band (radians become degrees here).
+    pub fn from_band(b: &wingrock_sweep::uncertainty::UncertaintyBand) -> Self {
+        let a = b.amplitude_quantiles.map(|q| q.map(f64::to_degrees));
+        let p = b.period_quantiles;
+        Self {
+            samples: b.samples,
+            probability_wing_rock: b.probability_wing_rock,
+            amplitude_deg_q05: a.map(|q| q[0]),
+            amplitude_deg_q50: a.map(|q| q[1]),
+            amplitude_deg_q95: a.map(|q| q[2]),
+            period_s_q05: p.map(|q| q[0]),
+            period_s_q50: p.map(|q| q[1]),
+            period_s_q95: p.map(|q| q[2]),
+            delta_method: b.delta.map(|d| DeltaRecord {
+                amplitude_deg_q05: d.amplitude_q05_q95[0].to_degrees(),
+                amplitude_deg_q95: d.amplitude_q05_q95[1].to_degrees(),
+                period_s_q05: d.period_q05_q95[0],
+                period_s_q95: d.period_q05_q95[1],
+            }),
+        }
+    }
 }
 
 /// A first-harmonic mode ratio as printed.

@@ -45,6 +45,7 @@ struct RawSweepCase {
     model: Option<RawModel>,
     sweep: Option<RawSweep>,
     experiment: Option<RawExperiment>,
+    uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -122,6 +123,8 @@ pub struct SweepCase {
     pub experiment: Option<Experiment>,
     /// The sweep to run (radians inside).
     pub spec: SweepSpec,
+    /// The `[uncertainty]` table, applied to each point's identified derivatives.
+    pub uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
 }
 
 /// Parse and validate a sweep case.
@@ -363,12 +366,16 @@ pub fn parse(text: &str, default_name: &str) -> Result<SweepCase, String> {
             ..Default::default()
         },
     };
+    if let Some(u) = &raw.uncertainty {
+        wingrock_sweep::uncertainty::validate(u).map_err(|e| e.to_string())?;
+    }
     Ok(SweepCase {
         name: spec.configurations[0].name.clone(),
         aero,
         alphas_deg,
         experiment,
         spec,
+        uncertainty: raw.uncertainty,
     })
 }
 

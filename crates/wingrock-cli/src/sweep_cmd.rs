@@ -113,14 +113,28 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> 
         } => {
             let cycles = std::slice::from_ref(cycle);
             let d = &c.derivatives;
+            let mut rec = PredictRecord::with_cycles(
+                alpha_deg,
+                dof,
+                method_label(o.dof, o.method, o.kinematics, d.cl0).to_string(),
+                cycles,
+                origin_stable,
+            );
+            // The band of the identified derivatives at this point (docs/uncertainty.md); the
+            // spec was checked when the case was read, so a failure here is a relative σ of a
+            // derivative the iteration identified as non-finite, and the point keeps no band.
+            if let Some(spec) = &case.uncertainty {
+                let opts = wingrock_solver::PredictOptions {
+                    dof: o.dof,
+                    method: o.method,
+                    kinematics: o.kinematics,
+                };
+                rec.uncertainty = wingrock_sweep::uncertainty::monte_carlo(c, spec, &opts)
+                    .ok()
+                    .map(|b| crate::output::UncertaintyRecord::from_band(&b));
+            }
             (
-                PredictRecord::with_cycles(
-                    alpha_deg,
-                    dof,
-                    method_label(o.dof, o.method, o.kinematics, d.cl0).to_string(),
-                    cycles,
-                    origin_stable,
-                ),
+                rec,
                 Some(DerivativeRecord {
                     beta_ave_deg: beta_ave.to_degrees(),
                     pbar_ave: *pbar_ave,

@@ -11,4 +11,5 @@ mod simulate;
 mod support;
 mod sweep;
 mod sweep_bad_input;
+mod uncertainty;
 mod unsteady;

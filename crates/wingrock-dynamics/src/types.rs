@@ -166,6 +166,35 @@ pub struct Derivatives {
 }
 
 impl Derivatives {
+    /// The case-file keys of the derivatives, in the order of [`Derivatives::by_key_mut`].
+    pub const KEYS: [&'static str; 16] = [
+        "Cl_0", "Cl_beta", "Cl_p0", "Cl_pbeta", "Cl_pp", "Cl_r", "Cn_0", "Cn_beta", "Cn_p0", "Cn_pbeta", "Cn_pp",
+        "Cn_r", "CY_0", "CY_beta", "CY_p", "CY_r",
+    ];
+
+    /// The derivative named by its case-file key (`Cl_p0`, `CY_r`, …), or `None`.
+    pub fn by_key_mut(&mut self, key: &str) -> Option<&mut f64> {
+        Some(match key {
+            "Cl_0" => &mut self.cl0,
+            "Cl_beta" => &mut self.cl_beta,
+            "Cl_p0" => &mut self.cl_p0,
+            "Cl_pbeta" => &mut self.cl_pbeta,
+            "Cl_pp" => &mut self.cl_pp,
+            "Cl_r" => &mut self.cl_r,
+            "Cn_0" => &mut self.cn0,
+            "Cn_beta" => &mut self.cn_beta,
+            "Cn_p0" => &mut self.cn_p0,
+            "Cn_pbeta" => &mut self.cn_pbeta,
+            "Cn_pp" => &mut self.cn_pp,
+            "Cn_r" => &mut self.cn_r,
+            "CY_0" => &mut self.cy0,
+            "CY_beta" => &mut self.cy_beta,
+            "CY_p" => &mut self.cy_p,
+            "CY_r" => &mut self.cy_r,
+            _ => return None,
+        })
+    }
+
     /// Every field must be finite.
     pub fn validate_finite(&self) -> Result<(), DynamicsError> {
         let fields: [(&'static str, f64); 16] = [

@@ -66,6 +66,16 @@ pub enum SweepError {
         /// The budget, MiB.
         budget_mib: u64,
     },
+    /// An `[uncertainty]` entry is outside its domain.
+    #[error("invalid {field} = {value}: expected {expected}")]
+    Uncertainty {
+        /// The key, as a user would write it (e.g. `uncertainty.Cl_pp.sd`).
+        field: String,
+        /// The value given (NaN for a key that is not a number).
+        value: f64,
+        /// What was expected.
+        expected: &'static str,
+    },
     /// A simulation of a cycle detail failed.
     #[error("dynamics: {0}")]
     Dynamics(#[from] DynamicsError),

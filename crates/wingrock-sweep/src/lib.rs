@@ -12,7 +12,9 @@
 //! * [`run()`](run::run): the parallel sweep (rayon), deterministic whatever the thread count;
 //! * [`results`]: plain serde types ([`SweepResult`], [`AlphaPoint`], [`Series`]);
 //! * [`detail`]: the C_l–φ loops, time histories and average ellipse of one cycle;
-//! * [`progress`]: an observer the sweep reports to (it never prints).
+//! * [`progress`]: an observer the sweep reports to (it never prints);
+//! * [`uncertainty`]: derivative uncertainty carried into amplitude and period (seeded Monte
+//!   Carlo quantiles and the delta-method band of docs/theory.md §5.7).
 //!
 //! **Invariant:** this crate does no IO and no formatting (docs/ARCHITECTURE.md): it returns
 //! data, and the CLI writes tables, CSV, JSON and SVG.
@@ -28,6 +30,7 @@ pub mod progress;
 pub mod results;
 pub mod run;
 pub mod spec;
+pub mod uncertainty;
 
 pub use detail::{AverageEllipse, CycleDetail, TimeHistory, cycle_detail};
 pub use error::SweepError;

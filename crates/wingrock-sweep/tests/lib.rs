@@ -2,3 +2,4 @@
 
 mod first_harmonic;
 mod sweep;
+mod uncertainty;
