@@ -1,6 +1,7 @@
 //! Continuation: a 200-point branch of the 1-DOF §4.1 case in C_lp0 from its Hopf point, and
 //! a 200-point branch of the 3-DOF flying wing in α from its 25° cycle (targets in issue 12:
-//! < 0.5 s and < 5 s).
+//! < 0.5 s and < 5 s); and the Monte Carlo band of 10 000 samples at each of 31 α of a
+//! derivative table (< 2 s on two cores).
 
 use criterion::Criterion;
 use std::hint::black_box;
@@ -9,7 +10,8 @@ use wingrock_continuation::{
 };
 use wingrock_dynamics::Kinematics;
 use wingrock_dynamics::reference_cases::{delta80_spec_4_1, flying_wing_76_300fps};
-use wingrock_solver::Dof;
+use wingrock_solver::{Dof, Method, PredictOptions};
+use wingrock_sweep::uncertainty::{DerivativeUncertainty, Distribution, UncertaintySpec, monte_carlo};
 
 /// A small fixed step so that each branch has exactly 200 points inside its range.
 fn opts() -> ContinuationOptions {
@@ -47,6 +49,48 @@ pub fn benches(c: &mut Criterion) {
     assert_eq!(f.end, BranchEnd::MaxPoints { points: 200 }, "{:?}", f.end);
     g.bench_function("3dof_branch_200_points", |bch| {
         bch.iter(|| continue_from_cycle(black_box(&fam3), a0, 0.75, &range3, &opts()).unwrap())
+    });
+
+    // The table of fixtures/delta80_table_sweep.toml, linear between its 10-deg nodes, at
+    // α = 15…45 deg: C_lβ and C_lp0 vary, C_lpβ = −0.3, C_lpp = −1.0.
+    let node = |a: f64, v: [f64; 4]| {
+        let x = ((a - 10.0) / 10.0).clamp(0.0, 2.999);
+        let i = x.floor() as usize;
+        v[i] + (x - i as f64) * (v[i + 1] - v[i])
+    };
+    let cases: Vec<_> = (0..31)
+        .map(|k| {
+            let a = 15.0 + k as f64;
+            let mut c = delta80_spec_4_1();
+            c.flight.alpha_s = a.to_radians();
+            c.flight.theta = c.flight.alpha_s;
+            c.derivatives.cl_beta = node(a, [-0.06, -0.08, -0.10, -0.11]);
+            c.derivatives.cl_p0 = node(a, [-0.05, 0.0, 0.05, 0.07]);
+            c
+        })
+        .collect();
+    let rel = |sd: f64| DerivativeUncertainty {
+        sd,
+        relative: true,
+        distribution: Distribution::Normal,
+    };
+    let spec = UncertaintySpec {
+        samples: 10_000,
+        seed: 1,
+        correlation: Vec::new(),
+        derivatives: [("Cl_pp".to_string(), rel(0.2)), ("Cl_pbeta".to_string(), rel(0.1))].into(),
+    };
+    let one_dof = PredictOptions {
+        dof: Dof::One,
+        method: Method::Paper,
+        kinematics: Kinematics::Paper,
+    };
+    g.bench_function("monte_carlo_10000_samples_31_alphas", |bch| {
+        bch.iter(|| {
+            for c in &cases {
+                black_box(monte_carlo(black_box(c), &spec, &one_dof).unwrap());
+            }
+        })
     });
     g.finish();
 }

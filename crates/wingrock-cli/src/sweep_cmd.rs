@@ -691,7 +691,24 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         })
     };
 
+    // The Monte Carlo band of an [uncertainty] table: the 5 % and 95 % quantiles, dashed in the
+    // colour of their series.
+    let band = |which: &dyn Fn(&crate::output::UncertaintyRecord) -> [Option<f64>; 2]| -> Vec<Curve> {
+        let mut out = Vec::new();
+        if case.uncertainty.is_none() {
+            return out;
+        }
+        for (k, name) in [(0usize, "5 %"), (1, "95 %")] {
+            for mut c in per_series(&|rec| rec.predict.uncertainty.as_ref().and_then(|u| which(u)[k])) {
+                c.stroke = Stroke::Dashed;
+                c.label = format!("{}: {name} quantile (Monte Carlo)", c.label);
+                out.push(c);
+            }
+        }
+        out
+    };
     let mut curves = per_series(&|rec| stable_only(rec, rec.predict.amplitude_deg));
+    curves.extend(band(&|u| [u.amplitude_deg_q05, u.amplitude_deg_q95]));
     if let Some(c) = experiment.and_then(|e| measured(e, &e.amplitude_deg)) {
         curves.push(c);
     }
@@ -711,6 +728,7 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         )?,
     ));
     let mut curves = per_series(&|rec| stable_only(rec, rec.predict.period_s));
+    curves.extend(band(&|u| [u.period_s_q05, u.period_s_q95]));
     if let Some(c) = experiment.and_then(|e| measured(e, &e.period_s)) {
         curves.push(c);
     }

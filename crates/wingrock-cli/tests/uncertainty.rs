@@ -63,6 +63,15 @@ fn sweep_json_points_with_a_cycle_carry_a_band() {
     let with: Vec<_> = pts.iter().filter(|p| p["status"] == "limit_cycle").collect();
     assert!(!with.is_empty());
     assert!(with.iter().all(|p| p["uncertainty"]["samples"] == 4000));
+    // The plots draw the band around the nominal curve.
+    let dir = std::env::temp_dir().join(format!("wingrock-cli-band-{}", std::process::id()));
+    let o = Command::new(env!("CARGO_BIN_EXE_wingrock"))
+        .args(["sweep", path.to_str().unwrap(), "--out", dir.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(dir.join("amplitude.svg")).unwrap();
+    assert!(svg.contains("95 % quantile (Monte Carlo)") && svg.contains("5 % quantile (Monte Carlo)"));
 }
 
 #[test]
