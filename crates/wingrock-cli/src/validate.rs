@@ -384,6 +384,45 @@ fn continuation_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     Ok(())
 }
 
+/// Uncertainty (docs/uncertainty.md): the Monte Carlo band against the delta method at small σ.
+fn uncertainty_rows(rows: &mut Vec<Row>) -> Result<(), String> {
+    use wingrock_sweep::uncertainty::{DerivativeUncertainty, Distribution, UncertaintySpec, Z95, monte_carlo};
+    let cf = case(DELTA80, "delta80_derivatives.toml")?;
+    let c = cf.case_at(cf.alphas_deg[0]).map_err(|e| e.0)?;
+    let one_percent = DerivativeUncertainty {
+        sd: 0.01,
+        relative: true,
+        distribution: Distribution::Normal,
+    };
+    let spec = UncertaintySpec {
+        samples: 20_000,
+        seed: 7,
+        correlation: Vec::new(),
+        derivatives: ["Cl_p0", "Cl_pbeta", "Cl_pp", "Cl_beta"]
+            .iter()
+            .map(|k| (k.to_string(), one_percent))
+            .collect(),
+    };
+    let band = monte_carlo(&c, &spec, &opts(&cf)).map_err(|e| e.to_string())?;
+    let d = band.delta.ok_or("no delta-method band for the Eq. 9 case")?;
+    let q = band.amplitude_quantiles.ok_or("no wing rock in any sample")?;
+    let half = Z95 * d.amplitude_sd;
+    // The 95 % quantile of 20 000 samples has a standard error of 0.9 % of the half-width; the
+    // issue's 5 % (docs/uncertainty.md).
+    for (name, h) in [("upper", q[2] - q[1]), ("lower", q[1] - q[0])] {
+        rows.push(judged(
+            &format!("Monte Carlo {name} amplitude half-width (1 % sd on 4 derivatives, 20000 samples) against the delta method"),
+            "delta80_derivatives.toml",
+            format!("{:.4} deg (delta method)", half.to_degrees()),
+            format!("{:.4} deg", h.to_degrees()),
+            rel(h, half),
+            5e-2,
+            "",
+        ));
+    }
+    Ok(())
+}
+
 /// The outer iteration (docs/theory.md §3) and the sweep on user derivatives.
 fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     for (reading, reference, label) in [
@@ -590,6 +629,7 @@ fn section() -> Result<(String, bool), String> {
     let mut rows = Vec::new();
     core_rows(&mut rows)?;
     continuation_rows(&mut rows)?;
+    uncertainty_rows(&mut rows)?;
     iteration_rows(&mut rows)?;
     literature_rows(&mut rows)?;
     geometry_rows(&mut rows)?;

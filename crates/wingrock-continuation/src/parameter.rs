@@ -4,7 +4,7 @@
 //! speed in the case's length unit per s, inertias in the case's units. Degrees belong to the CLI.
 
 use crate::error::ContinuationError;
-use wingrock_dynamics::Case;
+use wingrock_dynamics::{Case, Derivatives};
 
 /// A quantity of a derivative-set case to continue in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -29,10 +29,7 @@ pub enum Parameter {
 }
 
 /// The case-file keys of the derivatives, in the order of [`Parameter::Derivative`].
-pub const DERIVATIVE_KEYS: [&str; 16] = [
-    "Cl_0", "Cl_beta", "Cl_p0", "Cl_pbeta", "Cl_pp", "Cl_r", "Cn_0", "Cn_beta", "Cn_p0", "Cn_pbeta", "Cn_pp", "Cn_r",
-    "CY_0", "CY_beta", "CY_p", "CY_r",
-];
+pub const DERIVATIVE_KEYS: [&str; 16] = Derivatives::KEYS;
 
 const EXPECTED: &str = "alpha, speed, density, mass, Ixx, Izz, Ixz, or a derivative key (Cl_0, Cl_beta, Cl_p0, Cl_pbeta, Cl_pp, Cl_r, Cn_0, Cn_beta, Cn_p0, Cn_pbeta, Cn_pp, Cn_r, CY_0, CY_beta, CY_p, CY_r)";
 
@@ -95,13 +92,13 @@ impl Parameter {
             Self::Ixx => case.mass.ixx,
             Self::Izz => case.mass.izz,
             Self::Ixz => case.mass.ixz,
-            Self::Derivative(i) => [
-                d.cl0, d.cl_beta, d.cl_p0, d.cl_pbeta, d.cl_pp, d.cl_r, d.cn0, d.cn_beta, d.cn_p0, d.cn_pbeta, d.cn_pp,
-                d.cn_r, d.cy0, d.cy_beta, d.cy_p, d.cy_r,
-            ]
-            .get(i)
-            .copied()
-            .unwrap_or(f64::NAN),
+            Self::Derivative(i) => {
+                let mut d = *d;
+                DERIVATIVE_KEYS
+                    .get(i)
+                    .and_then(|k| d.by_key_mut(k).map(|x| *x))
+                    .unwrap_or(f64::NAN)
+            }
         }
     }
 
@@ -123,25 +120,9 @@ impl Parameter {
             Self::Izz => c.mass.izz = value,
             Self::Ixz => c.mass.ixz = value,
             Self::Derivative(i) => {
-                let slot = match i {
-                    0 => &mut d.cl0,
-                    1 => &mut d.cl_beta,
-                    2 => &mut d.cl_p0,
-                    3 => &mut d.cl_pbeta,
-                    4 => &mut d.cl_pp,
-                    5 => &mut d.cl_r,
-                    6 => &mut d.cn0,
-                    7 => &mut d.cn_beta,
-                    8 => &mut d.cn_p0,
-                    9 => &mut d.cn_pbeta,
-                    10 => &mut d.cn_pp,
-                    11 => &mut d.cn_r,
-                    12 => &mut d.cy0,
-                    13 => &mut d.cy_beta,
-                    14 => &mut d.cy_p,
-                    _ => &mut d.cy_r,
-                };
-                *slot = value;
+                if let Some(x) = DERIVATIVE_KEYS.get(i).and_then(|k| d.by_key_mut(k)) {
+                    *x = value;
+                }
             }
         }
         c
