@@ -324,3 +324,43 @@ fn bad_input_is_an_error_not_a_panic() {
     // No cycle near the guess: C_lp0 < 0 with stabilising nonlinear damping decays.
     assert!(continue_from_cycle(&fam, -0.01, 0.3, &range, &ContinuationOptions::default()).is_err());
 }
+
+/// Every typed end is reachable, and the points before it are converged orbits.
+#[test]
+fn branch_ends_are_typed() {
+    let fam = roll_family(delta80_spec_4_1(), "Cl_p0");
+    let range = ParameterRange::new(-0.02, 0.12).unwrap();
+    let few = ContinuationOptions {
+        max_points: 5,
+        ..Default::default()
+    };
+    let b = continue_from_hopf(&fam, 0.0, &range, &few).unwrap();
+    assert_eq!(b.end, BranchEnd::MaxPoints { points: 5 });
+    assert_eq!(b.points.len(), 5);
+    // A Newton tolerance no iteration can meet: the corrector fails at every step size down to
+    // ds_min, and the branch keeps only its (shot) start.
+    let strict = ContinuationOptions {
+        tolerance: 1e-300,
+        max_newton: 2,
+        ..Default::default()
+    };
+    for b in continue_from_cycle(&fam, 0.05, 0.6, &range, &strict).unwrap() {
+        assert!(matches!(b.end, BranchEnd::NoConvergence { .. }), "{:?}", b.end);
+        assert_eq!(b.points.len(), 1);
+        assert!(b.points[0].stable);
+    }
+    // Ω = (−s L_β)^½ (Eq. 7): toward C_lβ → 0 the period grows without bound; with a 2 %
+    // allowance the branch stops after a few steps.
+    let fam = roll_family(delta80_spec_4_1(), "Cl_beta");
+    let range = ParameterRange::new(-0.2, -0.001).unwrap();
+    let short = ContinuationOptions {
+        period_blowup: 1.02,
+        ..Default::default()
+    };
+    let [fwd, _] = continue_from_cycle(&fam, -0.1, 0.6, &range, &short).unwrap();
+    match fwd.end {
+        BranchEnd::PeriodBlowUp { period, .. } => assert!(period > 1.02 * fwd.points[0].period),
+        e => panic!("{e:?}"),
+    }
+    assert!(fwd.points.iter().all(|p| p.period <= 1.02 * fwd.points[0].period));
+}
