@@ -5,12 +5,13 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 9] = [
+const COMMANDS: [&str; 10] = [
     "",
     "predict",
     "simulate",
     "derivatives",
     "sweep",
+    "continue",
     "aero",
     "unsteady",
     "identify",

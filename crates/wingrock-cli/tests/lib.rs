@@ -2,6 +2,7 @@
 
 mod aero;
 mod bad_input;
+mod continuation;
 mod derivatives;
 mod help;
 mod predict;
@@ -10,4 +11,5 @@ mod simulate;
 mod support;
 mod sweep;
 mod sweep_bad_input;
+mod uncertainty;
 mod unsteady;
