@@ -135,6 +135,30 @@ pub enum AeroError {
         detail: String,
     },
 
+    /// An AVL file line does not read as the format says.
+    #[error("AVL line {line}: {keyword}: found \"{found}\": expected {expected}")]
+    AvlSyntax {
+        /// 1-based line number.
+        line: usize,
+        /// The keyword or header item being read.
+        keyword: String,
+        /// What was found.
+        found: String,
+        /// What the format asks for.
+        expected: &'static str,
+    },
+
+    /// An AVL feature our lattice cannot represent (it is rejected, never dropped).
+    #[error("AVL line {line}: {keyword}: {reason}")]
+    AvlUnsupported {
+        /// 1-based line number.
+        line: usize,
+        /// The keyword.
+        keyword: String,
+        /// Why, and what is supported.
+        reason: &'static str,
+    },
+
     /// A user table, the average-conditions recipe or a model call through the
     /// [`AerodynamicModel`](wingrock_model::AerodynamicModel) interface failed.
     #[error(transparent)]

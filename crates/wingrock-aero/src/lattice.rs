@@ -39,7 +39,7 @@ const ZERO_AREA_REL: f64 = 1e-10;
 pub const CORE_FRACTION: f64 = 1e-4;
 
 /// Distribution of panel edges across a strip or a semispan.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum Spacing {
     /// Equal widths.
     Uniform,
@@ -48,6 +48,100 @@ pub enum Spacing {
     /// $y_k = s\sin(\pi k/2N)$; with break points, each outboard segment is cosine-clustered at
     /// both of its ends.
     Cosine,
+    /// AVL's spacing parameter $p \in [-3, 3]$ (`Cspace`, `Sspace`; docs/avl.md): 0 and ±3 equal,
+    /// 1 and −1 cosine, 2 sine (clustered at the start), −2 −sine (clustered at the end), and
+    /// linear blends in between. It also places the vortices and control points as AVL does:
+    /// chordwise on a $4N$ (uniform) or $4N+2$ (cosine) sub-grid (AVL `CSPACER`, so the bound
+    /// vortex and control point of a panel are not at its 1/4 and 3/4 chord unless the spacing is
+    /// uniform), spanwise with the control point of each strip at the even nodes of a
+    /// $2N+1$-point distribution (AVL `SPACER`), with the strip edges moved onto the planform
+    /// break points as AVL does for its sections.
+    Avl(f64),
+}
+
+/// AVL's `SPACER` (Drela & Youngren, AVL `sgutil.f`; the parameter as described in the AVL user
+/// guide, `avl_doc.txt`): `n` points from 0 to 1, a blend of equal, cosine and sine spacing.
+///
+/// With $f = k/(n-1)$ and $\theta = \pi f$: equal $f$, cosine $\tfrac12(1-\cos\theta)$, sine
+/// $1-\cos(\theta/2)$ for $p > 0$ and $\sin(\theta/2)$ for $p < 0$. The weights
+/// (equal, cosine, sine) are $(1-|p|, |p|, 0)$ on $|p| \le 1$, $(0, 2-|p|, |p|-1)$ on
+/// $1 < |p| \le 2$ and $(|p|-2, 0, 3-|p|)$ above.
+pub fn avl_spacer(n: usize, p: f64) -> Vec<f64> {
+    let (w_equ, w_cos, w_sin) = avl_weights(p);
+    (0..n)
+        .map(|k| {
+            let f = if n > 1 { k as f64 / (n - 1) as f64 } else { 0.0 };
+            let th = PI * f;
+            let sine = if p >= 0.0 {
+                1.0 - (0.5 * th).cos()
+            } else {
+                (0.5 * th).sin()
+            };
+            w_equ * f + w_cos * 0.5 * (1.0 - th.cos()) + w_sin * sine
+        })
+        .collect()
+}
+
+fn avl_weights(p: f64) -> (f64, f64, f64) {
+    let a = p.abs();
+    if a < 1.0 {
+        (1.0 - a, a, 0.0)
+    } else if a < 2.0 {
+        (0.0, 2.0 - a, a - 1.0)
+    } else {
+        (a - 2.0, 0.0, 3.0 - a)
+    }
+}
+
+/// Chordwise stations of `n` panels as fractions of the local chord: the `n + 1` panel edges,
+/// and per panel the bound vortex and the control point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChordStations {
+    /// Panel edges, $0 = e_0 < \dots < e_n = 1$.
+    pub edges: Vec<f64>,
+    /// Bound-vortex station of each panel.
+    pub vortex: Vec<f64>,
+    /// Control-point station of each panel.
+    pub control: Vec<f64>,
+}
+
+/// AVL's `CSPACER` with unit section lift-slope factor (`CLAF` = 1, a flat plate): the blend
+/// weights of [`avl_spacer`] applied to a uniform $4N$ sub-grid (edge, vortex, control point at
+/// sub-nodes $4i$, $4i+1$, $4i+3$) and to cosine and sine sub-grids of $4N+2$ and $4N+1$
+/// intervals; the first and last edges are put at exactly 0 and 1.
+pub fn avl_chord_stations(n: usize, p: f64) -> ChordStations {
+    let (f0, f1, f2) = avl_weights(p);
+    let nf = n as f64;
+    let dth1 = PI / (4.0 * nf + 2.0);
+    let dth2 = 0.5 * PI / (4.0 * nf + 1.0);
+    let dxc0 = 1.0 / (4.0 * nf);
+    let mut st = ChordStations {
+        edges: Vec::with_capacity(n + 1),
+        vortex: Vec::with_capacity(n),
+        control: Vec::with_capacity(n),
+    };
+    for i in 1..=n {
+        let fi = i as f64;
+        let xc0 = (4.0 * fi - 4.0) * dxc0;
+        let (pt0, vr0, cp0) = (xc0, xc0 + dxc0, xc0 + 3.0 * dxc0);
+        let th1 = (4.0 * fi - 3.0) * dth1;
+        let c = |t: f64| 0.5 * (1.0 - t.cos());
+        let (pt1, vr1, cp1) = (c(th1), c(th1 + dth1), c(th1 + 3.0 * dth1));
+        let (pt2, vr2, cp2) = if p > 0.0 {
+            let th2 = (4.0 * fi - 3.0) * dth2;
+            let s = |t: f64| 1.0 - t.cos();
+            (s(th2), s(th2 + dth2), s(th2 + 3.0 * dth2))
+        } else {
+            let th2 = (4.0 * fi - 4.0) * dth2;
+            (th2.sin(), (th2 + dth2).sin(), (th2 + 3.0 * dth2).sin())
+        };
+        st.edges.push(f0 * pt0 + f1 * pt1 + f2 * pt2);
+        st.vortex.push(f0 * vr0 + f1 * vr1 + f2 * vr2);
+        st.control.push(f0 * cp0 + f1 * cp1 + f2 * cp2);
+    }
+    st.edges[0] = 0.0;
+    st.edges.push(1.0);
+    st
 }
 
 impl Spacing {
@@ -58,12 +152,35 @@ impl Spacing {
             .map(|k| {
                 let u = k as f64 / n as f64;
                 match self {
-                    Spacing::Uniform => u,
+                    Spacing::Uniform | Spacing::Avl(_) => u,
                     Spacing::Cosine if outer_only => (0.5 * PI * u).sin(),
                     Spacing::Cosine => 0.5 * (1.0 - (PI * u).cos()),
                 }
             })
             .collect()
+    }
+
+    /// The chordwise stations of `n` panels: the 1/4–3/4 rule on the panel edges for
+    /// [`Spacing::Uniform`] and [`Spacing::Cosine`], AVL's sub-grid for [`Spacing::Avl`].
+    pub fn chord_stations(self, n: usize) -> ChordStations {
+        if let Spacing::Avl(p) = self {
+            return avl_chord_stations(n, p);
+        }
+        let edges = self.fractions(n, false);
+        let vortex = edges.windows(2).map(|w| w[0] + 0.25 * (w[1] - w[0])).collect();
+        let control = edges.windows(2).map(|w| w[0] + 0.75 * (w[1] - w[0])).collect();
+        ChordStations { edges, vortex, control }
+    }
+
+    fn check(self, field: &'static str) -> Result<(), AeroError> {
+        match self {
+            Spacing::Avl(p) if !(p.is_finite() && p.abs() <= 3.0) => Err(AeroError::InvalidInput {
+                field,
+                value: p,
+                expected: "an AVL spacing parameter in [-3, 3]",
+            }),
+            _ => Ok(()),
+        }
     }
 }
 
@@ -205,6 +322,8 @@ impl Lattice {
     pub fn new(geometry: &Geometry, spec: &LatticeSpec) -> Result<Self, AeroError> {
         check_count("n_span", spec.n_span)?;
         check_count("n_chord", spec.n_chord)?;
+        spec.span_spacing.check("sspace")?;
+        spec.chord_spacing.check("cspace")?;
         let wing = geometry.wing();
         let semispan = wing.right().semispan();
         let fin_counts = match geometry.fin() {
@@ -440,6 +559,71 @@ fn strip_edges(breaks: &[f64], n: usize, spacing: Spacing) -> Result<Vec<f64>, A
     Ok(edges)
 }
 
+/// Spanwise strip edges and the control-point station of each strip: the strip middle, or AVL's
+/// `MAKESURF` placement for [`Spacing::Avl`].
+fn strip_stations(breaks: &[f64], n: usize, spacing: Spacing) -> Result<(Vec<f64>, Vec<f64>), AeroError> {
+    if let Spacing::Avl(p) = spacing {
+        return avl_strip_stations(breaks, n, p);
+    }
+    let edges = strip_edges(breaks, n, spacing)?;
+    let mid = edges.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+    Ok((edges, mid))
+}
+
+/// AVL's surface-wide spanwise spacing (`MAKESURF`, `Nspan Sspace` on the `SURFACE` line): a
+/// $2N+1$-point [`avl_spacer`] over the semispan gives the strip edges (odd points) and control
+/// points (even points); the node nearest each interior break is then moved onto it and the
+/// nodes between rescaled linearly ("fudged", in AVL's words), so that no strip straddles a
+/// break.
+fn avl_strip_stations(breaks: &[f64], n: usize, p: f64) -> Result<(Vec<f64>, Vec<f64>), AeroError> {
+    let segments = breaks.len().saturating_sub(1);
+    let too_few = AeroError::TooFewStrips { n_span: n, segments };
+    let s = breaks.last().copied().unwrap_or(0.0);
+    let f = avl_spacer(2 * n + 1, p);
+    let mut ypt: Vec<f64> = (0..=n).map(|k| s * f[2 * k]).collect();
+    let mut ycp: Vec<f64> = (1..=n).map(|k| s * f[2 * k - 1]).collect();
+    ypt[0] = 0.0;
+    ypt[n] = s;
+    let mut loc = vec![0; breaks.len()];
+    for (isec, &yb) in breaks.iter().enumerate().skip(1).take(segments.saturating_sub(1)) {
+        let mut best = (0, f64::INFINITY);
+        for (k, &y) in ypt.iter().enumerate() {
+            if (yb - y).abs() < best.1 {
+                best = (k, (yb - y).abs());
+            }
+        }
+        loc[isec] = best.0;
+    }
+    if let Some(last) = loc.last_mut() {
+        *last = n;
+    }
+    fn rescale(ypt: &mut [f64], ycp: &mut [f64], i1: usize, i2: usize, y0: f64, scale: f64) {
+        let y1 = ypt[i1];
+        for k in i1..i2 {
+            ypt[k] = y0 + scale * (ypt[k] - y1);
+            ycp[k] = y0 + scale * (ycp[k] - y1);
+        }
+    }
+    for isec in 1..segments {
+        let (i1, i2) = (loc[isec - 1], loc[isec]);
+        if i1 >= i2 {
+            return Err(too_few);
+        }
+        let scale = (breaks[isec] - breaks[isec - 1]) / (ypt[i2] - ypt[i1]);
+        rescale(&mut ypt, &mut ycp, i1, i2, breaks[isec - 1], scale);
+        let (i1, i2) = (loc[isec], loc[isec + 1]);
+        if i1 >= i2 {
+            return Err(too_few);
+        }
+        let scale = (ypt[i2] - breaks[isec]) / (ypt[i2] - ypt[i1]);
+        rescale(&mut ypt, &mut ycp, i1, i2, breaks[isec], scale);
+    }
+    if segments > n {
+        return Err(too_few);
+    }
+    Ok((ypt, ycp))
+}
+
 fn argmax(values: impl Iterator<Item = f64>) -> usize {
     let mut best = (0, f64::NEG_INFINITY);
     for (k, v) in values.enumerate() {
@@ -473,8 +657,10 @@ fn build_surface(
     surface: Surface,
     vertical: bool,
 ) -> Result<Half, AeroError> {
-    let edges = strip_edges(&outline.breaks(), n_span, spec.span_spacing)?;
-    let f = spec.chord_spacing.fractions(n_chord, false);
+    let (edges, controls) = strip_stations(&outline.breaks(), n_span, spec.span_spacing)?;
+    let avl_span = matches!(spec.span_spacing, Spacing::Avl(_));
+    let stations = spec.chord_spacing.chord_stations(n_chord);
+    let f = &stations.edges;
     let place = |x: f64, s: f64| if vertical { [x, 0.0, s] } else { [x, s, 0.0] };
     let scale = outline.area() / (n_span * n_chord) as f64;
     let mut h = Half::default();
@@ -484,7 +670,7 @@ fn build_surface(
         let inner = if e > 0 { se - edges[e - 1] } else { f64::INFINITY };
         let outer = edges.get(e + 1).map_or(f64::INFINITY, |&s1| s1 - se);
         for i in 0..n_chord {
-            let q = f[i] + 0.25 * (f[i + 1] - f[i]);
+            let q = stations.vortex[i];
             h.points.push(place(le + q * c, se));
             h.point_core.push(CORE_FRACTION * inner.min(outer));
         }
@@ -506,12 +692,18 @@ fn build_surface(
         });
         for i in 0..n_chord {
             let (fa, fb) = (f[i], f[i + 1]);
-            let t = fa + 0.75 * (fb - fa);
+            let t = stations.control[i];
             let (ja, jb) = (k * n_chord + i, (k + 1) * n_chord + i);
             let (a, b) = (h.points[ja], h.points[jb]);
-            // the control point lies on the panel's own straight edges at mid-strip
-            let x_cp = 0.5 * ((le0 + t * c0) + (le1 + t * c1));
-            let cp = place(x_cp, sm);
+            // the control point lies on the panel's own straight edges at mid-strip (AVL: at its
+            // own spanwise station, the same straight edges)
+            let (x_cp, y_cp) = if avl_span {
+                let fc = (controls[k] - s0) / (s1 - s0);
+                ((1.0 - fc) * (le0 + t * c0) + fc * (le1 + t * c1), controls[k])
+            } else {
+                (0.5 * ((le0 + t * c0) + (le1 + t * c1)), sm)
+            };
+            let cp = place(x_cp, y_cp);
             let l = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
             let n = cross(chordwise, l);
             let nn = norm(n);

@@ -38,6 +38,7 @@
 // Index loops mirror the subscripts of the equations (T_ab, A_ij, k_a); iterator chains would hide them.
 #![allow(clippy::needless_range_loop)]
 
+pub mod avl;
 pub mod derivatives;
 pub mod error;
 pub mod geometry;
@@ -48,6 +49,7 @@ pub mod loads;
 pub mod model;
 pub mod solve;
 
+pub use avl::{AvlFile, AvlModel};
 pub use derivatives::{AxisDerivatives, StabilityDerivatives};
 pub use error::AeroError;
 pub use geometry::{Fin, Geometry, MomentReference, Outline, ReferenceOverrides, ReferenceValues, Wing};

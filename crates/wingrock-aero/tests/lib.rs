@@ -1,5 +1,6 @@
 //! Integration tests of wingrock-aero: one test binary, one module per stage or property.
 
+mod avl;
 mod convergence;
 mod derivatives;
 mod geometry_lattice;

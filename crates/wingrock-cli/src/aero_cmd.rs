@@ -23,6 +23,7 @@ pub fn aero(
     rbar: f64,
     potential: bool,
     json: bool,
+    vtk: Option<&Path>,
 ) -> Result<String, String> {
     let alpha_deg = angle_deg("--alpha-deg", alpha_deg)?;
     let beta_deg = angle_deg("--beta-deg", beta_deg)?;
@@ -38,6 +39,12 @@ pub fn aero(
     let state =
         FlightState::new(alpha_deg.to_radians(), beta_deg.to_radians(), pbar, 0.0, rbar).map_err(|e| e.to_string())?;
     let l = oracle.evaluate(&state).loads;
+    if let Some(dir) = vtk {
+        let m = oracle.model();
+        let gamma = m.unit_solutions().circulation(&state);
+        let label = format!("alpha = {alpha_deg} deg, beta = {beta_deg} deg, pbar = {pbar}, rbar = {rbar}");
+        crate::vtk::write_steady(dir, &case.name, m.geometry(), m.lattice(), &[(label, gamma)])?;
+    }
     // `+ 0.0` turns an exact negative zero (cancelling sums in symmetric flight) into +0
     let (cl_, cd, cy, roll, pitch, yaw) = (
         l.stability.lift + 0.0,

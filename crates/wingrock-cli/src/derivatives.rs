@@ -9,7 +9,7 @@
 //! effects. The case-file keys and the JSON field names are a public contract. Degrees exist only
 //! here; the library gets radians.
 
-use crate::geometry_case::{RawGeometry, RawLattice, angle_deg, build_geometry, build_lattice, need};
+use crate::geometry_case::{RawGeometry, RawLattice, angle_deg, geometry_and_lattice, need};
 use crate::output::table;
 use serde::Deserialize;
 use serde_json::{Value, json};
@@ -45,7 +45,7 @@ struct RawCase {
 /// every effect on, no core drift).
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
-struct RawVortexLift {
+pub(crate) struct RawVortexLift {
     beta_ave_deg: Option<f64>,
     pbar_ave: Option<f64>,
     reading: Option<String>,
@@ -96,7 +96,7 @@ pub(crate) struct AeroCase {
     pub(crate) average: AverageCondition,
 }
 
-fn vortex_lift_options(v: Option<RawVortexLift>) -> Result<(NonlinearOptions, AverageCondition), String> {
+pub(crate) fn vortex_lift_options(v: Option<RawVortexLift>) -> Result<(NonlinearOptions, AverageCondition), String> {
     let v = v.unwrap_or_default();
     let mut o = NonlinearOptions::default();
     if let Some(b) = v.sideslip_asymmetry {
@@ -197,14 +197,15 @@ fn parse(text: &str, default_name: &str, cli_alphas: &[f64]) -> Result<AeroCase,
         .geometry
         .ok_or("missing table [geometry]: `wingrock derivatives` needs a planform")?;
     let reference = raw.reference.unwrap_or(RawReference { area: None, span: None });
-    let geometry = build_geometry(&g, reference.area, reference.span)?;
-
     // without [lattice], the sweep's default (40 x 24 per semispan, uniform spanwise, cosine
     // chordwise), so that a sweep case gives the derivatives its sweep used
-    let (spec, wake) = match &raw.lattice {
-        Some(l) => build_lattice(l)?,
-        None => (crate::sweep_case::default_lattice(), wingrock_aero::Wake::BodyX),
-    };
+    let (geometry, spec, wake) = geometry_and_lattice(
+        &g,
+        raw.lattice.as_ref(),
+        reference.area,
+        reference.span,
+        crate::sweep_case::default_lattice(),
+    )?;
     for (present, table) in [
         (raw.sweep.is_some(), "[sweep]"),
         (raw.experiment.is_some(), "[experiment]"),
@@ -275,7 +276,47 @@ pub(crate) fn load_case(path: &Path, cli_alphas: &[f64]) -> Result<AeroCase, Str
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    parse(&text, &stem, cli_alphas).map_err(|e| format!("{}: {e}", path.display()))
+    crate::avl_case::with_case_dir(path, || parse(&text, &stem, cli_alphas))
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// The case of `wingrock derivatives --avl FILE`: the file's geometry, lattice and Mach, the
+/// default vortex-lift options, and `alphas_deg`.
+pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<AeroCase, String> {
+    if alphas_deg.is_empty() {
+        return Err("--avl needs at least one --alpha-deg (an AVL geometry file has no flight condition)".into());
+    }
+    let (file, m) = crate::avl_case::load(path)?;
+    if !(0.0..0.99).contains(&m.mach) {
+        return Err(format!(
+            "{}: Mach = {}: expected a Mach number in [0, 0.99) (Prandtl-Glauert)",
+            path.display(),
+            m.mach
+        ));
+    }
+    let title = file.title;
+    let (nonlinear, average) = vortex_lift_options(None)?;
+    Ok(AeroCase {
+        name: if title.is_empty() {
+            path.file_stem()
+                .map(|s| s.to_string_lossy().into_owned())
+                .unwrap_or_default()
+        } else {
+            title
+        },
+        geometry: m.geometry,
+        spec: m.spec,
+        options: SolverOptions {
+            mach: m.mach,
+            ..SolverOptions::default()
+        },
+        alphas_deg: alphas_deg
+            .iter()
+            .map(|&a| angle_deg("--alpha-deg", a))
+            .collect::<Result<_, _>>()?,
+        nonlinear,
+        average,
+    })
 }
 
 /// The nonlinear oracle of a case: the case's effects, or every effect off for `potential`.
@@ -399,7 +440,19 @@ fn spacing_name(s: Spacing) -> &'static str {
     match s {
         Spacing::Uniform => "uniform",
         Spacing::Cosine => "cosine",
+        Spacing::Avl(_) => "avl",
     }
+}
+
+/// The output of `wingrock derivatives`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Tables.
+    Table,
+    /// A JSON array, one object per angle of attack.
+    Json,
+    /// AVL's `ST` layout, one block per angle of attack (docs/avl.md).
+    AvlSt,
 }
 
 /// `wingrock derivatives CASE [--alpha-deg A]... [--beta-deg B] [--potential] [--json]`.
@@ -410,12 +463,19 @@ fn spacing_name(s: Spacing) -> &'static str {
 /// of each effect; the JSON says which with `"vortex_lift"`.
 pub fn derivatives(
     path: &Path,
+    from_avl: bool,
     alphas_deg: &[f64],
     beta_deg: f64,
     potential: bool,
-    json: bool,
+    format: Format,
+    vtk: Option<&Path>,
 ) -> Result<String, String> {
-    let case = load_case(path, alphas_deg)?;
+    let json = format == Format::Json;
+    let case = if from_avl {
+        avl_case(path, alphas_deg)?
+    } else {
+        load_case(path, alphas_deg)?
+    };
     let beta_deg = angle_deg("--beta-deg", beta_deg)?;
     // --potential skips the suction tables (one more pass over the lattice)
     let (oracle, model) = if potential {
@@ -443,6 +503,28 @@ pub fn derivatives(
             Some(o) => Some(nonlinear_record(o, &case, a.to_radians(), beta_deg.to_radians())?),
         };
         records.push((a, d, nl));
+    }
+    if let Some(dir) = vtk {
+        let states = case
+            .alphas_deg
+            .iter()
+            .map(|&a| {
+                let s = FlightState::steady(a.to_radians(), beta_deg.to_radians()).map_err(|e| e.to_string())?;
+                Ok((
+                    format!("alpha = {a} deg, beta = {beta_deg} deg"),
+                    model_ref.unit_solutions().circulation(&s),
+                ))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        crate::vtk::write_steady(dir, &case.name, model_ref.geometry(), model_ref.lattice(), &states)?;
+    }
+    if format == Format::AvlSt {
+        let strips = model_ref.lattice().strips().len();
+        return Ok(records
+            .iter()
+            .map(|(_, d, _)| crate::avl_case::avl_st(&case.name, &case.geometry, case.options.mach, d, n, strips))
+            .collect::<Vec<_>>()
+            .join("\n"));
     }
     let model_name = if potential {
         "potential-flow vortex lattice"
@@ -477,6 +559,11 @@ pub fn derivatives(
                     "body": axis_json(&d.body),
                     "stability": axis_json(&d.stability),
                 });
+                for (key, sp) in [("sspace", case.spec.span_spacing), ("cspace", case.spec.chord_spacing)] {
+                    if let Spacing::Avl(p) = sp {
+                        v["lattice"][key] = json!(p);
+                    }
+                }
                 if let Some(nl) = nl {
                     let effects: Vec<Value> = nl
                         .effects

@@ -11,6 +11,8 @@ use wingrock_aero::{
 #[derive(Debug, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawGeometry {
+    /// An AVL geometry file, relative to the case file (docs/avl.md); excludes every other key.
+    avl: Option<String>,
     planform: Option<String>,
     root_chord: Option<f64>,
     sweep_deg: Option<f64>,
@@ -53,6 +55,10 @@ pub struct RawLattice {
     spacing: Option<String>,
     span_spacing: Option<String>,
     chord_spacing: Option<String>,
+    /// AVL's chordwise spacing parameter (docs/avl.md), instead of `chord_spacing`.
+    cspace: Option<f64>,
+    /// AVL's spanwise spacing parameter, instead of `span_spacing`.
+    sspace: Option<f64>,
     fin_n_span: Option<i64>,
     fin_n_chord: Option<i64>,
     wake_angle_deg: Option<f64>,
@@ -256,6 +262,9 @@ pub fn build_geometry(
     reference_area: Option<f64>,
     reference_span: Option<f64>,
 ) -> Result<Geometry, String> {
+    if g.avl.is_some() {
+        return Err("key geometry.avl is not supported by this command: expected a planform".into());
+    }
     let w = wing(g)?;
     let fin = match &g.fin {
         None => None,
@@ -299,6 +308,60 @@ pub fn build_geometry(
     Geometry::new(w, fin, moment, overrides).map_err(|e| format!("geometry: {e}"))
 }
 
+impl RawGeometry {
+    /// The other keys given beside `avl`.
+    pub(crate) fn keys_beside_avl(&self) -> Vec<&'static str> {
+        let given = [
+            ("planform", self.planform.is_some()),
+            ("root_chord", self.root_chord.is_some()),
+            ("sweep_deg", self.sweep_deg.is_some()),
+            ("span", self.span.is_some()),
+            ("aspect_ratio", self.aspect_ratio.is_some()),
+            ("taper", self.taper.is_some()),
+            ("te_sweep_deg", self.te_sweep_deg.is_some()),
+            ("quarter_chord_sweep_deg", self.quarter_chord_sweep_deg.is_some()),
+            ("inner_sweep_deg", self.inner_sweep_deg.is_some()),
+            ("outer_sweep_deg", self.outer_sweep_deg.is_some()),
+            ("break_span", self.break_span.is_some()),
+            ("leading_edge", self.leading_edge.is_some()),
+            ("trailing_edge", self.trailing_edge.is_some()),
+            ("incidence_deg", self.incidence_deg.is_some()),
+            ("moment_ref_x", self.moment_ref_x.is_some()),
+            ("moment_ref_z", self.moment_ref_z.is_some()),
+            ("ref_area", self.ref_area.is_some()),
+            ("ref_span", self.ref_span.is_some()),
+            ("ref_chord", self.ref_chord.is_some()),
+            ("fin", self.fin.is_some()),
+        ];
+        given.iter().filter(|(_, g)| *g).map(|(k, _)| *k).collect()
+    }
+}
+
+/// The geometry, lattice and wake of `[geometry]` and `[lattice]` (or of `geometry.avl`);
+/// `default` is the lattice when `[lattice]` is absent.
+pub fn geometry_and_lattice(
+    g: &RawGeometry,
+    lattice: Option<&RawLattice>,
+    reference_area: Option<f64>,
+    reference_span: Option<f64>,
+    default: LatticeSpec,
+) -> Result<(Geometry, LatticeSpec, Wake), String> {
+    if g.avl.is_some() {
+        return crate::avl_case::case_geometry(
+            g.avl.as_deref().unwrap_or_default(),
+            &g.keys_beside_avl(),
+            lattice.is_some(),
+            reference_area.or(reference_span).is_some(),
+        );
+    }
+    let geometry = build_geometry(g, reference_area, reference_span)?;
+    let (spec, wake) = match lattice {
+        Some(l) => build_lattice(l)?,
+        None => (default, Wake::BodyX),
+    };
+    Ok((geometry, spec, wake))
+}
+
 /// The lattice and wake of `[lattice]`.
 pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
     let both = spacing("lattice.spacing", l.spacing.as_deref())?.unwrap_or(Spacing::Uniform);
@@ -309,6 +372,27 @@ pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
     );
     spec.span_spacing = spacing("lattice.span_spacing", l.span_spacing.as_deref())?.unwrap_or(both);
     spec.chord_spacing = spacing("lattice.chord_spacing", l.chord_spacing.as_deref())?.unwrap_or(both);
+    for (key, value, name, target) in [
+        ("lattice.cspace", l.cspace, "chord_spacing", &mut spec.chord_spacing),
+        ("lattice.sspace", l.sspace, "span_spacing", &mut spec.span_spacing),
+    ] {
+        let Some(p) = value else { continue };
+        if l.spacing.is_some()
+            || (name == "chord_spacing" && l.chord_spacing.is_some())
+            || (name == "span_spacing" && l.span_spacing.is_some())
+        {
+            return Err(format!(
+                "{key} and lattice.{name} (or lattice.spacing) both given: expected one spacing"
+            ));
+        }
+        if !(p.is_finite() && p.abs() <= 3.0) {
+            return Err(format!(
+                "invalid {key} = {}: expected an AVL spacing parameter in [-3, 3] (0 equal, 1 cosine, 2 sine, -2 -sine)",
+                crate::case::num(p)
+            ));
+        }
+        *target = Spacing::Avl(p);
+    }
     spec.fin_n_span = count("lattice.fin_n_span", l.fin_n_span)?;
     spec.fin_n_chord = count("lattice.fin_n_chord", l.fin_n_chord)?;
     let wake = match l.wake_angle_deg {

@@ -4,16 +4,19 @@
 //! Errors go to stderr as one line with a non-zero exit status.
 
 mod aero_cmd;
+mod avl_case;
 mod case;
 mod commands;
 mod derivatives;
 mod geometry_case;
 mod output;
 mod plots;
+mod shard_cmd;
 mod sweep_case;
 mod sweep_cmd;
 mod unsteady_cmd;
 mod validate;
+mod vtk;
 
 use clap::{Parser, Subcommand};
 use output::Report;
@@ -82,8 +85,16 @@ enum Command {
     /// Stability derivatives of a planform from the vortex-lattice model, body and stability axes.
     Derivatives {
         // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
-        #[arg(help = "The case file (TOML) with [geometry] and [lattice] tables")]
-        case: PathBuf,
+        #[arg(
+            help = "The case file (TOML) with [geometry] and [lattice] tables",
+            required_unless_present = "avl",
+            conflicts_with = "avl"
+        )]
+        case: Option<PathBuf>,
+        /// An AVL geometry file instead of a case file: its surfaces, reference values, Mach and
+        /// lattice (docs/avl.md); needs --alpha-deg.
+        #[arg(long)]
+        avl: Option<PathBuf>,
         /// Angle of attack, deg; repeat for several (default: the case's flight.alpha_deg).
         #[arg(long = "alpha-deg", allow_hyphen_values = true)]
         alpha_deg: Vec<f64>,
@@ -94,8 +105,16 @@ enum Command {
         #[arg(long)]
         potential: bool,
         /// Print a JSON array (one object per angle of attack) instead of a table.
-        #[arg(long)]
+        #[arg(long, conflicts_with = "format")]
         json: bool,
+        /// Output layout: `avl-st` prints AVL's ST block (stability and body axes) per angle of
+        /// attack, to diff against AVL.
+        #[arg(long, value_parser = ["table", "json", "avl-st"])]
+        format: Option<String>,
+        /// Write the lattice panels with circulation and load at each angle of attack as
+        /// ParaView files (.vtp, .pvd) into this directory (docs/paraview.md).
+        #[arg(long, value_name = "DIR")]
+        vtk: Option<PathBuf>,
     },
     // `about =` rather than a doc comment: rustdoc reads `[sweep]` as a link.
     #[command(
@@ -104,6 +123,29 @@ enum Command {
     Sweep {
         #[arg(help = "The case file (TOML) with [geometry] or [derivatives]")]
         case: PathBuf,
+        /// Write results.csv, results.json and SVG plots into this directory (created if needed).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Print a JSON array (the `predict` objects plus `iterations`) instead of tables.
+        #[arg(long, conflicts_with = "csv")]
+        json: bool,
+        /// Print the per-alpha results as CSV instead of tables.
+        #[arg(long)]
+        csv: bool,
+        /// Exit non-zero if any point ended in an error.
+        #[arg(long)]
+        strict: bool,
+        /// Compute only share K of N (1 <= K <= N: every N-th point and onset search) and write
+        /// it to DIR/shard-K-of-N.msgpack for `wingrock merge` (docs/cluster.md).
+        #[arg(long, value_name = "K/N", requires = "out", conflicts_with_all = ["json", "csv", "strict"])]
+        shard: Option<String>,
+    },
+    /// Join the shares of a sharded sweep (the --out directories of `sweep --shard K/N`) into
+    /// the results.csv, results.json and plots of the single run (docs/cluster.md).
+    Merge {
+        /// Directories holding shard-K-of-N.msgpack files.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
         /// Write results.csv, results.json and SVG plots into this directory (created if needed).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -140,6 +182,10 @@ enum Command {
         /// Print one JSON object instead of a table.
         #[arg(long)]
         json: bool,
+        /// Write the lattice panels with circulation and load as ParaView files (.vtp, .pvd)
+        /// into this directory (docs/paraview.md).
+        #[arg(long, value_name = "DIR")]
+        vtk: Option<PathBuf>,
     },
     /// Run the unsteady vortex lattice with leading-edge separation: an impulsive start, a
     /// forced roll, or the wing free to roll on its sting (keys in docs/unsteady.md).
@@ -158,6 +204,10 @@ enum Command {
         /// Print one JSON object (time histories, status, amplitude and period).
         #[arg(long)]
         json: bool,
+        /// Write the bound lattice and the wake sheets as ParaView files (.vtp, .pvd) into this
+        /// directory (docs/paraview.md).
+        #[arg(long, value_name = "DIR")]
+        vtk: Option<PathBuf>,
     },
     /// Run every fixture comparison and print the table of docs/validation.md (or write or check it).
     Validate {
@@ -277,20 +327,49 @@ fn main() -> ExitCode {
         }
         Command::Derivatives {
             case,
+            avl,
             alpha_deg,
             beta_deg,
             potential,
             json,
-        } => derivatives::derivatives(&case, &alpha_deg, beta_deg, potential, json).map(Report::text),
+            format,
+            vtk,
+        } => {
+            let format = match (json, format.as_deref()) {
+                (true, _) | (_, Some("json")) => derivatives::Format::Json,
+                (_, Some("avl-st")) => derivatives::Format::AvlSt,
+                _ => derivatives::Format::Table,
+            };
+            let (path, from_avl) = match (avl, case) {
+                (Some(a), _) => (a, true),
+                (None, c) => (c.unwrap_or_default(), false),
+            };
+            derivatives::derivatives(&path, from_avl, &alpha_deg, beta_deg, potential, format, vtk.as_deref())
+                .map(Report::text)
+        }
         Command::Sweep {
             case,
             out,
             json,
             csv,
             strict: s,
+            shard,
         } => {
             strict = s;
-            sweep_cmd::sweep(&case, out.as_deref(), json, csv)
+            match (shard, out.as_deref()) {
+                (Some(k), Some(dir)) => shard_cmd::sweep_shard(&case, &k, dir),
+                _ => sweep_cmd::sweep(&case, out.as_deref(), json, csv),
+            }
+        }
+        Command::Merge {
+            dirs,
+            out,
+            json,
+            csv,
+            strict: s,
+        } => {
+            strict = s;
+            shard_cmd::merge_dirs(&dirs, out.as_deref(), json, csv)
         }
         Command::Aero {
             case,
@@ -300,7 +379,8 @@ fn main() -> ExitCode {
             rbar,
             potential,
             json,
-        } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json).map(Report::text),
+            vtk,
+        } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json, vtk.as_deref()).map(Report::text),
         Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()).map(Report::text),
         Command::Unsteady {
             case,
@@ -308,7 +388,16 @@ fn main() -> ExitCode {
             alpha_deg,
             out,
             json,
-        } => unsteady_cmd::unsteady(&case, motion.as_deref(), alpha_deg, out.as_deref(), json).map(Report::text),
+            vtk,
+        } => unsteady_cmd::unsteady(
+            &case,
+            motion.as_deref(),
+            alpha_deg,
+            out.as_deref(),
+            json,
+            vtk.as_deref(),
+        )
+        .map(Report::text),
     };
     match result {
         // Not one point computed: the run has no result, only its first error.

@@ -12,9 +12,9 @@ use crate::case::{
     G_SI, G_US, RawMass, RawReference, Units, check_alpha, finite, one_line_toml_error, optional_finite,
     optional_positive, parse_alpha_list, positive, positive_for_3dof,
 };
-use crate::geometry_case::{RawGeometry, RawLattice, build_geometry, build_lattice};
+use crate::geometry_case::{RawGeometry, RawLattice, geometry_and_lattice};
 use serde::Deserialize;
-use wingrock_aero::{DerivativeTable, LatticeSpec, NonlinearOptions, Reading, SolverOptions, Spacing, Wake};
+use wingrock_aero::{DerivativeTable, LatticeSpec, NonlinearOptions, Reading, SolverOptions, Spacing};
 use wingrock_dynamics::{Kinematics, MassProperties};
 use wingrock_solver::{BetaUpdate, Dof, Method, OuterIterationOptions};
 use wingrock_sweep::{AeroSource, Configuration, DetailSelection, FlightPoint, Pitch, SweepOptions, SweepSpec};
@@ -440,11 +440,13 @@ fn configuration(
                 return Err("both [geometry] and [derivatives] given: expected one source of aerodynamics".into());
             }
             let r = raw.reference.as_ref();
-            let geometry = build_geometry(g, r.and_then(|r| r.area), r.and_then(|r| r.span))?;
-            let (lattice, wake) = match &raw.lattice {
-                Some(l) => build_lattice(l)?,
-                None => (default_lattice(), Wake::BodyX),
-            };
+            let (geometry, lattice, wake) = geometry_and_lattice(
+                g,
+                raw.lattice.as_ref(),
+                r.and_then(|r| r.area),
+                r.and_then(|r| r.span),
+                default_lattice(),
+            )?;
             AeroSource::VortexLattice {
                 geometry,
                 lattice,

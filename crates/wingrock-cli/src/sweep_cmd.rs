@@ -479,32 +479,54 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         .file_stem()
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let case = parse(&text, &stem).map_err(|e| format!("{}: {e}", path.display()))?;
+    let case =
+        crate::avl_case::with_case_dir(path, || parse(&text, &stem)).map_err(|e| format!("{}: {e}", path.display()))?;
     if let Some(dir) = out {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
-        // Fail before the work, not after it.
-        let probe = dir.join(".wingrock-write-test");
-        std::fs::write(&probe, b"")
-            .map_err(|e| format!("cannot write into output directory {}: {e}", dir.display()))?;
-        let _ = std::fs::remove_file(&probe);
+        check_out_dir(dir)?;
     }
-    let result = if std::io::stderr().is_terminal() {
+    let result = run(&case.spec, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
+    finish(path, &case, &result, out, json, csv_out)
+}
+
+/// The progress observer of a command: a bar when stderr is a terminal, nothing otherwise.
+pub(crate) fn progress() -> Result<Box<dyn wingrock_sweep::Progress>, String> {
+    if std::io::stderr().is_terminal() {
         let bar = indicatif::ProgressBar::new(0);
         bar.set_style(
             indicatif::ProgressStyle::with_template("{spinner} sweep [{bar:40}] {pos}/{len} ({eta})")
                 .map_err(|e| e.to_string())?,
         );
-        run(&case.spec, &Bar(bar))
+        Ok(Box::new(Bar(bar)))
     } else {
-        run(&case.spec, &Silent)
+        Ok(Box::new(Silent))
     }
-    .map_err(|e| format!("{}: {e}", path.display()))?;
+}
+
+/// Fail before the work, not after it: create `dir` and check that it takes a file.
+pub(crate) fn check_out_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
+    let probe = dir.join(".wingrock-write-test");
+    std::fs::write(&probe, b"").map_err(|e| format!("cannot write into output directory {}: {e}", dir.display()))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// Everything after the computation, shared by `sweep` and `merge` so that both write the same
+/// files: the records, the output files into `out`, and the report on stdout.
+pub(crate) fn finish(
+    path: &Path,
+    case: &SweepCase,
+    result: &SweepResult,
+    out: Option<&Path>,
+    json: bool,
+    csv_out: bool,
+) -> Result<Report, String> {
     let na = case.alphas_deg.len();
     let records: Vec<SweepRecord> = result
         .points
         .iter()
         .enumerate()
-        .map(|(k, p)| record(&case, &result, p, case.alphas_deg[k % na]))
+        .map(|(k, p)| record(case, result, p, case.alphas_deg[k % na]))
         .collect();
     let mut report = Report {
         points: records.len(),
@@ -527,7 +549,7 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
     }
 
     if let Some(dir) = out {
-        write_outputs(dir, &case, &result, &records)?;
+        write_outputs(dir, case, result, &records)?;
     }
     if json {
         report.text = serde_json::to_string_pretty(&records)
@@ -539,7 +561,7 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         report.text = csv_text(&records)?;
         return Ok(report);
     }
-    let mut text = summary(&case, &result, &records);
+    let mut text = summary(case, result, &records);
     if let Some(dir) = out {
         text.push_str(&format!(
             "wrote results.csv, results.json and plots into {}\n",

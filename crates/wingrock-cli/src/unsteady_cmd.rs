@@ -388,6 +388,7 @@ pub fn unsteady(
     alpha_deg: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
+    vtk: Option<&Path>,
 ) -> Result<String, String> {
     let text = crate::case::read_case_text(case).map_err(|e| e.0)?;
     let setup = parse(&text, motion, alpha_deg).map_err(|e| format!("{}: {e}", case.display()))?;
@@ -421,6 +422,10 @@ pub fn unsteady(
     let out = result?;
     if let Some(dir) = out_dir {
         write_outputs(dir, &setup, &out)?;
+    }
+    if let Some(dir) = vtk {
+        let t = out.history.time.last().copied().unwrap_or(0.0);
+        crate::vtk::write_unsteady(dir, &setup.name, &[(t, &out.wake)])?;
     }
     if json {
         let r = record(&setup, &out);

@@ -5,7 +5,7 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 8] = [
+const COMMANDS: [&str; 9] = [
     "",
     "predict",
     "simulate",
@@ -14,6 +14,7 @@ const COMMANDS: [&str; 8] = [
     "aero",
     "unsteady",
     "validate",
+    "merge",
 ];
 
 fn snapshot(name: &str) -> PathBuf {

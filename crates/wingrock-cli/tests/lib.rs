@@ -1,13 +1,16 @@
 //! CLI tests through the built `wingrock` binary: one test binary, modules per command.
 
 mod aero;
+mod avl;
 mod bad_input;
 mod derivatives;
 mod help;
 mod predict;
 mod reliability;
+mod shard;
 mod simulate;
 mod support;
 mod sweep;
 mod sweep_bad_input;
 mod unsteady;
+mod vtk;

@@ -85,7 +85,7 @@ impl Default for RecipeOptions {
 }
 
 /// The yaw-rate derivatives, linear in $\bar r$ as in Eq. 2, per unit $\bar r$ (body axes).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct YawRateDerivatives {
     /// $C_{l_r}$.
     pub cl_r: f64,
@@ -107,7 +107,7 @@ pub struct YawRateDerivatives {
 ///   $[C_Y(0,\bar p_{ave}) - C_{Y_0}]/\bar p_{ave}$ under R1, the zero-rate slope under R3;
 /// * $C_{l_r}, C_{n_r}, C_{Y_r}$: the zero-rate slopes in $\bar r$ at $\beta = \bar p = 0$
 ///   (Eq. 2 is linear in $\bar r$; the average yaw rate is not known before the 3-DOF solution).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AverageDerivatives {
     /// The reading used.
     pub reading: Reading,
@@ -154,7 +154,7 @@ pub struct AverageDerivatives {
 }
 
 /// The longitudinal coefficients at the trim state $(\alpha, 0, 0, 0)$, body axes.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CoefficientsAtTrim {
     /// $C_L$.
     pub lift: f64,
@@ -329,7 +329,7 @@ pub fn average_derivatives_from<M: AerodynamicModel + ?Sized>(
 ///
 /// These decide the linear stability of the trim, hence the onset of wing rock (docs/theory.md §5.2):
 /// $C_{l_p}$ here is R3's $C_{l_{p0}} = C_{l_{pt}}(0, 0)$.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct LinearDerivatives {
     /// Angle of attack α, rad.
     pub alpha: f64,

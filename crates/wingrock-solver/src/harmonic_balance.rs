@@ -56,9 +56,7 @@ use wingrock_dynamics::{BarredDerivatives, Kinematics};
 /// Complex numbers (mode ratios and eigenvalues).
 pub type C64 = Complex<f64>;
 
-/// Why the HB1 stability label is what it is.
-pub const HB1_STABILITY_NOTE: &str =
-    "HB1 amplitude equation: F'(A) = A dsigma/dA of the equivalent-linear eigenvalue (stable iff < 0)";
+pub use crate::notes::{HB1_FOLD_NOTE, HB1_STABILITY_NOTE};
 
 /// Options of the HB1 solver.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -502,7 +500,7 @@ impl HarmonicBalance {
             stability_note: if growth.is_some() {
                 HB1_STABILITY_NOTE
             } else {
-                "HB1: amplitude-equation Jacobian singular (fold of cycles): stability undetermined (growth rate NaN), labelled unstable"
+                HB1_FOLD_NOTE
             },
             iterations: sol.iterations,
             residual: sol.residual,

@@ -27,6 +27,7 @@
 pub mod error;
 pub mod harmonic_balance;
 pub mod method;
+mod notes;
 pub mod onset;
 pub mod onset_alpha;
 pub mod outcome;

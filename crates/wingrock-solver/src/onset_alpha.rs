@@ -30,7 +30,7 @@
 use crate::error::SolverError;
 use crate::method::Dof;
 use crate::onset::lateral_eigenvalues;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use wingrock_dynamics::{
     BarredDerivatives, Case, Derivatives, DimensionalDerivatives, FlightCondition, MassProperties, ReferenceGeometry,
@@ -42,7 +42,7 @@ use wingrock_model::average_conditions::{
 };
 
 /// Which small-amplitude damping defines the onset.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum OnsetCriterion {
     /// 1-DOF: $C_{l_{p0}} = 0$.
@@ -54,7 +54,7 @@ pub enum OnsetCriterion {
 }
 
 /// Super- or subcritical Hopf bifurcation (docs/theory.md §5.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Criticality {
     /// D < 0: a stable limit cycle grows linearly from zero amplitude past the onset.
@@ -66,7 +66,7 @@ pub enum Criticality {
 }
 
 /// One onset angle of attack.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct OnsetAlpha {
     /// The onset α, rad.
     pub alpha: f64,
@@ -92,7 +92,7 @@ pub struct OnsetAlpha {
 }
 
 /// One sample of the bracketing grid.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct OnsetSample {
     /// α, rad.
     pub alpha: f64,
@@ -103,7 +103,7 @@ pub struct OnsetSample {
 }
 
 /// The onsets found on a grid, in increasing α.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OnsetReport {
     /// Crossings of σ (1-DOF: $C_{l_{p0}}$; 3-DOF: the 4×4 eigenvalues).
     pub onsets: Vec<OnsetAlpha>,

@@ -8,11 +8,11 @@
 
 use crate::exceeds;
 use crate::method::{Dof, Method};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// One limit cycle (a periodic roll oscillation about the symmetric trim).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LimitCycle {
     /// Roll amplitude A, rad: the first-harmonic amplitude of φ.
     pub amplitude: f64,
@@ -38,11 +38,27 @@ pub struct LimitCycle {
     /// (NaN only if HB1 could not decide: a fold of cycles, see `stability_note`).
     pub growth_rate: f64,
     /// How `stable` was decided, in one phrase.
-    pub stability_note: &'static str,
+    #[serde(deserialize_with = "known_note")]
+    pub stability_note: Note,
     /// Iterations of the method that produced the cycle (0 for closed forms).
     pub iterations: usize,
     /// Final residual of the method's equations (relative, dimensionless; 0 for closed forms).
     pub residual: f64,
+}
+
+/// `&'static str` under another name: serde borrows a field spelled `&str` from its input,
+/// which a `'static` one cannot be; this one is matched by [`known_note`] instead.
+type Note = &'static str;
+
+/// A stability note read back (a sweep shard, docs/cluster.md) must be one the solver writes:
+/// the field is a `&'static str`, so it is matched, never leaked.
+fn known_note<'de, D: serde::Deserializer<'de>>(d: D) -> Result<&'static str, D::Error> {
+    use serde::de::Error;
+    let s = String::deserialize(d)?;
+    crate::notes::ALL
+        .into_iter()
+        .find(|n| *n == s)
+        .ok_or_else(|| D::Error::custom(format!("unknown stability_note \"{s}\"")))
 }
 
 /// The one admissibility rule for a limit cycle, used by every command (`predict`, `sweep`
@@ -73,7 +89,7 @@ pub fn admissible(c: &LimitCycle) -> Result<(), String> {
 }
 
 /// Why there is no limit cycle: the condition that failed and its value.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 #[non_exhaustive]
 pub enum NoLimitCycleReason {
@@ -219,7 +235,7 @@ impl Outcome {
 ///
 /// 3-DOF: the eigenvalues of the 4×4 linearization of Eqs. 12–14 on (β, φ, p, ψ̇) (the yaw
 /// angle ψ itself is neutral and left out). 1-DOF: the 2×2 on (φ, φ̇).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct LinearStability {
     /// Eigenvalues (re, im), 1/s, sorted by decreasing real part.
     pub eigenvalues: Vec<(f64, f64)>,

@@ -115,7 +115,7 @@ impl Default for OuterIterationOptions {
 }
 
 /// One iteration of the outer loop. Amplitudes here are *iterates*, not results.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OuterStep {
     /// Iteration number, from 1.
     pub iteration: usize,
@@ -146,7 +146,7 @@ pub struct OuterStep {
 }
 
 /// How the outer iteration ended.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum OuterOutcome {
     /// A self-consistent limit cycle.
@@ -183,7 +183,7 @@ pub enum OuterOutcome {
 }
 
 /// The result of [`outer_iteration`]: the outcome and every step.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct OuterIteration {
     /// How it ended.
     pub outcome: OuterOutcome,

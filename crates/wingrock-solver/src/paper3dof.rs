@@ -36,8 +36,7 @@ pub const FIXED_POINT_TOLERANCE: f64 = 1e-12;
 /// case of docs/theory.md §2.4, so hitting this means it is not converging.
 pub const FIXED_POINT_MAX_ITERATIONS: usize = 200;
 
-/// Why the stability label of a paper cycle is what it is.
-pub const PAPER_STABILITY_NOTE: &str = "paper 3-DOF, frozen G and Omega: F'(A) = -P_0/2 (stable iff P_0 > 0)";
+pub use crate::notes::PAPER_STABILITY_NOTE;
 
 /// A root of Eqs. 19–22.
 #[derive(Debug, Clone, Copy, PartialEq)]

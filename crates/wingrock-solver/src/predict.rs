@@ -28,8 +28,7 @@ pub struct PredictOptions {
 /// small-angle models mean nothing beyond 90° of bank.
 pub const AMPLITUDE_MAX: f64 = FRAC_PI_2;
 
-const CLOSED_FORM_NOTE: &str = "1-DOF Eq. 9: F'(A) = -L_p0/2 (stable iff < 0)";
-const AVERAGING_NOTE: &str = "1-DOF first-order averaging: sign of F'(A) (stable iff < 0)";
+use crate::notes::{AVERAGING_NOTE, CLOSED_FORM_NOTE};
 
 /// Predict the limit cycles of `case`.
 ///

@@ -66,6 +66,13 @@ pub enum SweepError {
         /// The budget, MiB.
         budget_mib: u64,
     },
+    /// Shard results that do not join into one sweep (docs/cluster.md).
+    #[error("merge: {reason}")]
+    Merge {
+        /// Which shard or task is wrong, and why.
+        reason: String,
+    },
+
     /// A simulation of a cycle detail failed.
     #[error("dynamics: {0}")]
     Dynamics(#[from] DynamicsError),

@@ -27,6 +27,7 @@ pub mod oracle;
 pub mod progress;
 pub mod results;
 pub mod run;
+pub mod shard;
 pub mod spec;
 
 pub use detail::{AverageEllipse, CycleDetail, TimeHistory, cycle_detail};
@@ -35,6 +36,7 @@ pub use oracle::{AeroSource, PotentialFlow, SharedModel};
 pub use progress::{Progress, Silent};
 pub use results::{AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, Series, SweepResult, Timing};
 pub use run::run;
+pub use shard::{Shard, ShardOnset, ShardPoint, ShardResult, merge, run_shard};
 pub use spec::{
     ALPHA_MATCH, Configuration, DetailOptions, DetailSelection, FlightPoint, MAX_POINTS, Pitch, SweepOptions, SweepSpec,
 };

@@ -2,7 +2,7 @@
 
 use crate::detail::CycleDetail;
 use crate::spec::FlightPoint;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use wingrock_model::LinearDerivatives;
 use wingrock_solver::{LimitCycle, LinearStability, OnsetAlpha, OnsetReport, OuterIteration, OuterOutcome};
 
@@ -20,7 +20,7 @@ pub struct ConfigurationInfo {
 }
 
 /// The result at one (configuration, flight, α).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AlphaPoint {
     /// Index into [`SweepResult::configurations`].
     pub configuration: usize,
@@ -64,7 +64,7 @@ impl AlphaPoint {
 }
 
 /// The largest stable amplitude of a series.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MaxAmplitude {
     /// Where, rad.
     pub alpha: f64,
@@ -75,7 +75,7 @@ pub struct MaxAmplitude {
 }
 
 /// One (configuration, flight) series over α.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Series {
     /// Index into [`SweepResult::configurations`].
     pub configuration: usize,
@@ -103,7 +103,7 @@ impl Series {
 }
 
 /// Counts of outcomes in a series.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub struct Counts {
     /// Converged limit cycles.
     pub limit_cycle: usize,

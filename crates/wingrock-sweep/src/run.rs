@@ -23,8 +23,8 @@ use std::time::Instant;
 use wingrock_dynamics::{BarredDerivatives, Case, Derivatives, Eq5Roll, ReferenceGeometry};
 use wingrock_model::{AerodynamicModel, LinearDerivatives, linear_derivatives};
 use wingrock_solver::{
-    Dof, LinearStability, OnsetOptions, OuterOutcome, SolverError, linear_stability_3dof, linear_stability_roll,
-    onset_alpha, outer_iteration,
+    Dof, LinearStability, OnsetOptions, OnsetReport, OuterOutcome, SolverError, linear_stability_3dof,
+    linear_stability_roll, onset_alpha, outer_iteration,
 };
 
 /// Run `spec`, reporting progress to `progress`.
@@ -46,15 +46,7 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
     progress.set_total((n_points + n_series) as u64);
 
     let t0 = Instant::now();
-    // One configuration: its lattice may use the pool's threads (not nested in anything);
-    // several: one sequential build per worker.
-    let threads = if nc == 1 { rayon::current_num_threads() } else { 1 };
-    let models = first_error(
-        spec.configurations
-            .par_iter()
-            .map(|c| c.aero.build_named(&c.name, threads))
-            .collect(),
-    )?;
+    let models = build_models(spec)?;
     let build = t0.elapsed().as_secs_f64();
 
     let t1 = Instant::now();
@@ -62,38 +54,7 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
     let points: Vec<AlphaPoint> = (0..n_points)
         .into_par_iter()
         .map(|k| {
-            let (ci, fi, ai) = (k / (nf * na), (k / na) % nf, k % na);
-            let base = AlphaPoint {
-                configuration: ci,
-                flight: fi,
-                alpha: spec.alphas[ai],
-                iteration: None,
-                linear: None,
-                origin: None,
-                error: None,
-            };
-            let p = match point(
-                models[ci].as_ref(),
-                &spec.configurations[ci],
-                &spec.flights[fi],
-                spec.alphas[ai],
-                &spec.options,
-            ) {
-                Ok((iteration, linear, origin)) => AlphaPoint {
-                    iteration: Some(iteration),
-                    linear: Some(linear),
-                    origin,
-                    ..base
-                },
-                Err(e) => AlphaPoint {
-                    error: Some(match e {
-                        // The row already names configuration, flight and α.
-                        SweepError::Point { source, .. } => source.to_string(),
-                        other => other.to_string(),
-                    }),
-                    ..base
-                },
-            };
+            let p = point_task(&models, spec, k);
             progress.advance(1);
             p
         })
@@ -104,15 +65,8 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
     let series: Vec<Series> = (0..n_series)
         .into_par_iter()
         .map(|k| {
-            let (ci, fi) = (k / nf, k % nf);
-            let s = series(
-                models[ci].as_ref(),
-                &spec.configurations[ci],
-                &spec.flights[fi],
-                &points[k * na..(k + 1) * na],
-                spec,
-                (ci, fi),
-            );
+            let (onset, note) = onset_task(&models, spec, k);
+            let s = aggregate(k / nf, k % nf, &points[k * na..(k + 1) * na], onset, note);
             progress.advance(1);
             s
         })
@@ -120,8 +74,97 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
     let onset_time = t2.elapsed().as_secs_f64();
 
     let t3 = Instant::now();
+    let references: Vec<(f64, f64)> = models
+        .iter()
+        .map(|m| (m.reference_span(), m.reference_area()))
+        .collect();
+    let mut result = assemble(spec, &references, points, series, progress)?;
+    result.timing = Timing {
+        build,
+        points: points_time,
+        onset: onset_time,
+        details: t3.elapsed().as_secs_f64(),
+    };
+    Ok(result)
+}
+
+/// The models of every configuration, in input order.
+pub(crate) fn build_models(spec: &SweepSpec) -> Result<Vec<crate::oracle::SharedModel>, SweepError> {
+    let nc = spec.configurations.len();
+    // One configuration: its lattice may use the pool's threads (not nested in anything);
+    // several: one sequential build per worker.
+    let threads = if nc == 1 { rayon::current_num_threads() } else { 1 };
+    first_error(
+        spec.configurations
+            .par_iter()
+            .map(|c| c.aero.build_named(&c.name, threads))
+            .collect(),
+    )
+}
+
+/// Point `k` (configuration-major, then flight, then α): a failing point is a row with its
+/// reason, never the end of the sweep (issue 13).
+pub(crate) fn point_task(models: &[crate::oracle::SharedModel], spec: &SweepSpec, k: usize) -> AlphaPoint {
+    let (nf, na) = (spec.flights.len(), spec.alphas.len());
+    let (ci, fi, ai) = (k / (nf * na), (k / na) % nf, k % na);
+    let base = AlphaPoint {
+        configuration: ci,
+        flight: fi,
+        alpha: spec.alphas[ai],
+        iteration: None,
+        linear: None,
+        origin: None,
+        error: None,
+    };
+    match point(
+        models[ci].as_ref(),
+        &spec.configurations[ci],
+        &spec.flights[fi],
+        spec.alphas[ai],
+        &spec.options,
+    ) {
+        Ok((iteration, linear, origin)) => AlphaPoint {
+            iteration: Some(iteration),
+            linear: Some(linear),
+            origin,
+            ..base
+        },
+        Err(e) => AlphaPoint {
+            error: Some(match e {
+                // The row already names configuration, flight and α.
+                SweepError::Point { source, .. } => source.to_string(),
+                other => other.to_string(),
+            }),
+            ..base
+        },
+    }
+}
+
+/// The onset search of series `k` (configuration-major, then flight), with its note.
+pub(crate) fn onset_task(
+    models: &[crate::oracle::SharedModel],
+    spec: &SweepSpec,
+    k: usize,
+) -> (Option<OnsetReport>, Option<String>) {
+    let nf = spec.flights.len();
+    let (ci, fi) = (k / nf, k % nf);
+    onset(models[ci].as_ref(), &spec.configurations[ci], &spec.flights[fi], spec)
+}
+
+/// The result from every point and series: the series' tallies, the cycle details (which need
+/// the spec, not the models) and the configuration table. `references` are the models'
+/// (span, area).
+pub(crate) fn assemble(
+    spec: &SweepSpec,
+    references: &[(f64, f64)],
+    points: Vec<AlphaPoint>,
+    series: Vec<Series>,
+    progress: &dyn Progress,
+) -> Result<SweepResult, SweepError> {
+    let na = spec.alphas.len();
+    let n_points = points.len();
     let chosen = detail_points(&points, &series, &spec.options.details, na);
-    progress.set_total((n_points + n_series + chosen.len()) as u64);
+    progress.set_total((n_points + series.len() + chosen.len()) as u64);
     let details = first_error(
         chosen
             .par_iter()
@@ -132,30 +175,23 @@ fn run_inner(spec: &SweepSpec, progress: &dyn Progress) -> Result<SweepResult, S
             })
             .collect(),
     )?;
-    let details_time = t3.elapsed().as_secs_f64();
-
     Ok(SweepResult {
         configurations: spec
             .configurations
             .iter()
-            .zip(&models)
-            .map(|(c, m)| ConfigurationInfo {
+            .zip(references)
+            .map(|(c, &(span, area))| ConfigurationInfo {
                 name: c.name.clone(),
                 aero: c.aero.label(),
-                reference_span: m.reference_span(),
-                reference_area: m.reference_area(),
+                reference_span: span,
+                reference_area: area,
             })
             .collect(),
         flights: spec.flights.clone(),
         points,
         series,
         details,
-        timing: Timing {
-            build,
-            points: points_time,
-            onset: onset_time,
-            details: details_time,
-        },
+        timing: Timing::default(),
     })
 }
 
@@ -229,14 +265,12 @@ fn linear_case(l: &LinearDerivatives) -> Derivatives {
     }
 }
 
-fn series(
+fn onset(
     model: &(dyn AerodynamicModel + Send + Sync),
     c: &Configuration,
     f: &FlightPoint,
-    points: &[AlphaPoint],
     spec: &SweepSpec,
-    (ci, fi): (usize, usize),
-) -> Series {
+) -> (Option<OnsetReport>, Option<String>) {
     let mut grid = spec.alphas.clone();
     grid.sort_by(f64::total_cmp);
     grid.dedup();
@@ -255,6 +289,17 @@ fn series(
             Err(e) => (None, Some(format!("onset search failed: {e}"))),
         }
     };
+    (onset, onset_note)
+}
+
+/// The tallies of one series from its points (in α input order) and its onset search.
+pub(crate) fn aggregate(
+    ci: usize,
+    fi: usize,
+    points: &[AlphaPoint],
+    onset: Option<OnsetReport>,
+    onset_note: Option<String>,
+) -> Series {
     let mut counts = Counts::default();
     let mut max_amplitude: Option<MaxAmplitude> = None;
     let mut range: Option<(f64, f64)> = None;

@@ -431,3 +431,33 @@ fn bad_specs_are_errors() {
     s.options.details = DetailSelection::Alphas(deg(&[31.0]));
     assert!(run(&s, &Silent).is_err());
 }
+
+#[test]
+fn shards_merged_equal_the_single_run() {
+    // a table whose damping changes sign (an onset to search) and a detail at the largest
+    // amplitude: every kind of task in play; 3 shards of 12 points and 1 onset search
+    let mut s = spec(
+        table_41([-0.05, 0.05]),
+        &[15.0, 18.0, 21.0, 24.0, 27.0, 30.0, 33.0, 36.0, 39.0, 42.0, 45.0, 48.0],
+        Reading::Consistent,
+    );
+    s.options.details = DetailSelection::AtMaxAmplitude;
+    let single = run(&s, &Silent).unwrap();
+    for n in [1usize, 3, 20] {
+        let shards: Vec<_> = (1..=n)
+            .map(|k| wingrock_sweep::run_shard(&s, wingrock_sweep::Shard::new(k, n).unwrap(), &Silent).unwrap())
+            .collect();
+        // each task in exactly one shard
+        let owned: usize = shards.iter().map(|r| r.points.len() + r.onsets.len()).sum();
+        assert_eq!(owned, 12 + 1);
+        let mut merged = wingrock_sweep::merge(&s, shards, &Silent).unwrap();
+        // timings are wall clock, not results
+        merged.timing = single.timing;
+        assert_eq!(merged, single, "{n} shards");
+    }
+    // an incomplete set is an error naming the missing shard
+    let one = wingrock_sweep::run_shard(&s, wingrock_sweep::Shard::new(2, 3).unwrap(), &Silent).unwrap();
+    let e = wingrock_sweep::merge(&s, vec![one], &Silent).unwrap_err();
+    assert!(e.to_string().contains("shard 1/3 is missing"), "{e}");
+    assert!(wingrock_sweep::Shard::new(0, 3).is_err() && wingrock_sweep::Shard::new(4, 3).is_err());
+}
