@@ -4,14 +4,15 @@
 use std::f64::consts::PI;
 use wingrock_aero::lattice::{avl_chord_stations, avl_spacer};
 use wingrock_aero::{
-    AeroError, AeroModel, AvlFile, Geometry, Lattice, LatticeSpec, MomentReference, ReferenceOverrides, SolverOptions,
-    Spacing, StabilityDerivatives, Surface, Wing,
+    AeroError, AeroModel, AvlFile, FlightState, Geometry, Lattice, LatticeSpec, MomentReference, ReferenceOverrides,
+    SolverOptions, Spacing, StabilityDerivatives, Surface, Wing,
 };
 
 const TRAPEZOID: &str = include_str!("../../../fixtures/avl/trapezoid.avl");
 const TRAPEZOID_SCALED: &str = include_str!("../../../fixtures/avl/trapezoid_scaled.avl");
 const DELTA_FIN: &str = include_str!("../../../fixtures/avl/delta_fin.avl");
 const SIMPLE_WING: &str = include_str!("../../../fixtures/avl/simple_wing.avl");
+const SIMPLE_WING_COSINE: &str = include_str!("../../../fixtures/avl/simple_wing_cosine.avl");
 
 /// Bound for the same wing built along two arithmetic paths (node positions equal to a few
 /// units of 2^-53): a bound-leg midpoint within a vortex core of a trailing leg (core radius
@@ -280,6 +281,25 @@ fn the_simple_wing_file_gives_avls_derivatives() {
             "{name}: {ours} vs AVL {avl}"
         );
     }
+}
+
+#[test]
+fn the_cosine_simple_wing_gives_avls_lift_and_moment() {
+    // The same wing with Cspace = Sspace = 1 (AVL's cosine spanwise placement: strip edges and
+    // control points at alternate points of a 25-point cosine distribution). AVL 3.35's totals
+    // at alpha = 1 deg, printed to five decimals, as recorded in VortexLattice.jl's test suite
+    // ("AVL - Run 2"): CL = 0.23744, Cm = -0.02165 (stability axes).
+    let m = AvlFile::parse(SIMPLE_WING_COSINE).unwrap().to_geometry().unwrap();
+    let model = AeroModel::new(m.geometry, &m.spec, &SolverOptions::default()).unwrap();
+    let l = model
+        .loads(&FlightState::steady(1f64.to_radians(), 0.0).unwrap())
+        .stability;
+    // CL to AVL's printed precision: half a unit of the fifth decimal plus 1e-6 relative for
+    // its single precision
+    assert!((l.lift - 0.23744).abs() <= 0.5e-5 + 1e-6 * 0.23744, "CL = {}", l.lift);
+    // Cm misses the printed precision (-0.021664 here, 1.4e-5 apart); the goal of
+    // 0.1 % holds, and this test keeps it (docs/avl.md lists the difference as open)
+    assert!((l.cm - -0.02165).abs() <= 1e-3 * 0.02165, "Cm = {}", l.cm);
 }
 
 fn error_of(text: &str) -> AeroError {
