@@ -55,7 +55,8 @@ pub enum Spacing {
     /// vortex and control point of a panel are not at its 1/4 and 3/4 chord unless the spacing is
     /// uniform), spanwise with the control point of each strip at the even nodes of a
     /// $2N+1$-point distribution (AVL `SPACER`), with the strip edges moved onto the planform
-    /// break points as AVL does for its sections.
+    /// break points as AVL does for its sections; the bound leg's force and induced velocity
+    /// are then taken at the control point's spanwise station, as AVL's `SFFORC` takes them.
     Avl(f64),
 }
 
@@ -282,6 +283,10 @@ pub struct Lattice {
     pub(crate) te_x_a: Vec<f64>,
     pub(crate) te_x_b: Vec<f64>,
     pub(crate) core: Vec<f64>,
+    /// Where along $A \to B$ the bound leg's force and induced velocity are taken: its
+    /// midpoint, or for [`Spacing::Avl`] the control point's spanwise station, as AVL's
+    /// `SFFORC` evaluates them at `RV` (on the bound leg, at the strip's control station).
+    pub(crate) force_at: Vec<f64>,
     pub(crate) strip_of: Vec<usize>,
     /// Bound-leg end points shared by spanwise neighbours (quarter-chord points on strip edges).
     pub(crate) points: Vec<[f64; 3]>,
@@ -310,6 +315,7 @@ struct Half {
     te_x_a: Vec<f64>,
     te_x_b: Vec<f64>,
     core: Vec<f64>,
+    force_at: Vec<f64>,
     points: Vec<[f64; 3]>,
     point_core: Vec<f64>,
     ia: Vec<usize>,
@@ -397,6 +403,7 @@ impl Lattice {
             te_x_a: Vec::with_capacity(total),
             te_x_b: Vec::with_capacity(total),
             core: Vec::with_capacity(total),
+            force_at: Vec::with_capacity(total),
             strip_of: Vec::with_capacity(total),
             points: Vec::new(),
             point_core: Vec::new(),
@@ -438,6 +445,7 @@ impl Lattice {
         self.te_x_a.extend(half.te_x_a);
         self.te_x_b.extend(half.te_x_b);
         self.core.extend(half.core);
+        self.force_at.extend(half.force_at);
     }
 
     /// Number of horseshoe vortices.
@@ -503,7 +511,10 @@ impl Lattice {
     /// Bound-leg midpoint of vortex `i`.
     pub(crate) fn mid(&self, i: usize) -> [f64; 3] {
         let (a, b) = (self.a[i], self.b[i]);
-        [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])]
+        match self.force_at[i] {
+            0.5 => [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]), 0.5 * (a[2] + b[2])],
+            t => std::array::from_fn(|c| a[c] + t * (b[c] - a[c])),
+        }
     }
 }
 
@@ -731,6 +742,8 @@ fn build_surface(
             h.te_x_a.push(te0);
             h.te_x_b.push(te1);
             h.core.push(CORE_FRACTION * (s1 - s0));
+            h.force_at
+                .push(if avl_span { (controls[k] - s0) / (s1 - s0) } else { 0.5 });
             h.ia.push(ja);
             h.ib.push(jb);
         }
@@ -750,6 +763,8 @@ fn right_mirrored(r: &Half) -> Half {
         te_x_a: r.te_x_b.clone(),
         te_x_b: r.te_x_a.clone(),
         core: r.core.clone(),
+        // A and B swap: the same station, measured from the other end
+        force_at: r.force_at.iter().map(|&t| if t == 0.5 { t } else { 1.0 - t }).collect(),
         points: r.points.iter().map(|&p| m(p)).collect(),
         point_core: r.point_core.clone(),
         ia: r.ib.clone(),

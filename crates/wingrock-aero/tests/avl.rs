@@ -284,22 +284,24 @@ fn the_simple_wing_file_gives_avls_derivatives() {
 }
 
 #[test]
-fn the_cosine_simple_wing_gives_avls_lift_and_moment() {
+fn the_cosine_simple_wing_gives_avls_lift_drag_and_moment() {
     // The same wing with Cspace = Sspace = 1 (AVL's cosine spanwise placement: strip edges and
     // control points at alternate points of a 25-point cosine distribution). AVL 3.35's totals
     // at alpha = 1 deg, printed to five decimals, as recorded in VortexLattice.jl's test suite
-    // ("AVL - Run 2"): CL = 0.23744, Cm = -0.02165 (stability axes).
+    // ("AVL - Run 2"): CL = 0.23744, CD = 0.00254, Cm = -0.02165 (stability axes).
     let m = AvlFile::parse(SIMPLE_WING_COSINE).unwrap().to_geometry().unwrap();
     let model = AeroModel::new(m.geometry, &m.spec, &SolverOptions::default()).unwrap();
     let l = model
         .loads(&FlightState::steady(1f64.to_radians(), 0.0).unwrap())
         .stability;
-    // CL to AVL's printed precision: half a unit of the fifth decimal plus 1e-6 relative for
-    // its single precision
+    // CL and Cm to AVL's printed precision: half a unit of the fifth decimal plus 1e-6
+    // relative for its single precision
     assert!((l.lift - 0.23744).abs() <= 0.5e-5 + 1e-6 * 0.23744, "CL = {}", l.lift);
-    // Cm misses the printed precision (-0.021664 here, 1.4e-5 apart); the goal of
-    // 0.1 % holds, and this test keeps it (docs/avl.md lists the difference as open)
-    assert!((l.cm - -0.02165).abs() <= 1e-3 * 0.02165, "Cm = {}", l.cm);
+    assert!((l.cm - -0.02165).abs() <= 0.5e-5 + 1e-6 * 0.02165, "Cm = {}", l.cm);
+    // the near-field drag sits 5.2e-6 below AVL's printed value, at the edge of its rounding
+    // interval: two units of the last digit. Taking the bound-leg force at the strip middle
+    // instead of AVL's control station (our first version) gives 0.002316, 2.2e-4 off
+    assert!((l.drag - 0.00254).abs() <= 1e-5, "CD = {}", l.drag);
 }
 
 fn error_of(text: &str) -> AeroError {
