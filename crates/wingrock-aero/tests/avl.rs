@@ -13,6 +13,8 @@ const TRAPEZOID_SCALED: &str = include_str!("../../../fixtures/avl/trapezoid_sca
 const DELTA_FIN: &str = include_str!("../../../fixtures/avl/delta_fin.avl");
 const SIMPLE_WING: &str = include_str!("../../../fixtures/avl/simple_wing.avl");
 const SIMPLE_WING_COSINE: &str = include_str!("../../../fixtures/avl/simple_wing_cosine.avl");
+const SIMPLE_WING_6X12: &str = include_str!("../../../fixtures/avl/simple_wing_6x12.avl");
+const SIMPLE_WING_6X12_COSINE: &str = include_str!("../../../fixtures/avl/simple_wing_6x12_cosine.avl");
 
 /// Bound for the same wing built along two arithmetic paths (node positions equal to a few
 /// units of 2^-53): a bound-leg midpoint within a vortex core of a trailing leg (core radius
@@ -302,6 +304,32 @@ fn the_cosine_simple_wing_gives_avls_lift_drag_and_moment() {
     // interval: two units of the last digit. Taking the bound-leg force at the strip middle
     // instead of AVL's control station (our first version) gives 0.002316, 2.2e-4 off
     assert!((l.drag - 0.00254).abs() <= 1e-5, "CD = {}", l.drag);
+}
+
+#[test]
+fn six_chordwise_panels_give_avls_totals_uniform_and_cosine() {
+    // The same wing, 6 x 12 horseshoes per semispan, uniform ("AVL - Run 7") and cosine both
+    // ways ("AVL - Run 8": AVL's CSPACER sub-grid chordwise, its SPACER placement spanwise).
+    // AVL 3.35's totals at alpha = 1 deg as VortexLattice.jl records them, printed to five
+    // decimals; agreement to half a unit of the last digit plus 1e-6 relative (single
+    // precision).
+    for (text, [cl, cd, cm]) in [
+        (SIMPLE_WING_6X12, [0.24454, 0.00247, -0.02091]),
+        (SIMPLE_WING_6X12_COSINE, [0.23879, 0.00249, -0.01995]),
+    ] {
+        let m = AvlFile::parse(text).unwrap().to_geometry().unwrap();
+        assert_eq!((m.spec.n_chord, m.spec.n_span), (6, 12));
+        let model = AeroModel::new(m.geometry, &m.spec, &SolverOptions::default()).unwrap();
+        let l = model
+            .loads(&FlightState::steady(1f64.to_radians(), 0.0).unwrap())
+            .stability;
+        for (name, ours, avl) in [("CL", l.lift, cl), ("CD", l.drag, cd), ("Cm", l.cm, cm)] {
+            assert!(
+                (ours - avl).abs() <= 0.5e-5 + 1e-6 * f64::abs(avl),
+                "{name}: {ours} vs AVL {avl}"
+            );
+        }
+    }
 }
 
 fn error_of(text: &str) -> AeroError {

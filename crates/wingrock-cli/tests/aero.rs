@@ -15,13 +15,15 @@ const KEYS: [&str; 10] = [
     "rbar",
 ];
 
-/// A coarse 80° delta (the CLI tests run in the dev profile).
-fn case() -> std::path::PathBuf {
+/// A coarse 80° delta (the CLI tests run in the dev profile), in a file of the test's own
+/// (`tag`): tests run in parallel, and rewriting one shared file while another test's binary
+/// reads it gave a spurious "missing key `units`".
+fn case(tag: &str) -> std::path::PathBuf {
     let text = std::fs::read_to_string(fixture("delta80_geometry.toml"))
         .unwrap()
         .replace("n_span = 40", "n_span = 12")
         .replace("n_chord = 24", "n_chord = 8");
-    temp_case("aero_delta80", &text)
+    temp_case(&format!("aero_delta80_{tag}"), &text)
 }
 
 /// Every key is present and finite, the state is echoed, symmetric flight has no lateral
@@ -29,7 +31,7 @@ fn case() -> std::path::PathBuf {
 /// in β and in p̄ (mirror symmetry, to the round-off of the sums, 1e-12).
 #[test]
 fn one_state_as_json() {
-    let p = case();
+    let p = case("one_state_as_json");
     let p = p.to_str().unwrap();
     let v = run_json(&["aero", p, "--alpha-deg", "20", "--json"]);
     for k in KEYS {
@@ -78,7 +80,7 @@ fn matches_the_library() {
         FlightState, Geometry, LatticeSpec, MomentReference, NonlinearOptions, ReferenceOverrides, SolverOptions,
         Spacing, VortexLatticeOracle, Wing,
     };
-    let p = case();
+    let p = case("matches_the_library");
     let v = run_json(&[
         "aero",
         p.to_str().unwrap(),
@@ -111,7 +113,7 @@ fn matches_the_library() {
 /// Bad input: one line naming the flag.
 #[test]
 fn bad_rates_are_named() {
-    let p = case();
+    let p = case("bad_rates_are_named");
     let out = run(&[
         "aero",
         p.to_str().unwrap(),
