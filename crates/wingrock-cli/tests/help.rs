@@ -5,7 +5,7 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 10] = [
+const COMMANDS: [&str; 11] = [
     "",
     "predict",
     "simulate",
@@ -16,6 +16,7 @@ const COMMANDS: [&str; 10] = [
     "unsteady",
     "identify",
     "validate",
+    "merge",
 ];
 
 fn snapshot(name: &str) -> PathBuf {

@@ -76,6 +76,13 @@ pub enum SweepError {
         /// What was expected.
         expected: &'static str,
     },
+    /// Shard results that do not join into one sweep (docs/cluster.md).
+    #[error("merge: {reason}")]
+    Merge {
+        /// Which shard or task is wrong, and why.
+        reason: String,
+    },
+
     /// A simulation of a cycle detail failed.
     #[error("dynamics: {0}")]
     Dynamics(#[from] DynamicsError),
