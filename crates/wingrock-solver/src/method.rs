@@ -2,6 +2,7 @@
 //! can both name them without importing each other.
 
 use serde::{Deserialize, Serialize};
+use wingrock_dynamics::Kinematics;
 
 /// The 3-DOF solution method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -21,4 +22,17 @@ pub enum Dof {
     One,
     /// Sideslip, roll and yaw, Eqs. 12–14.
     Three,
+}
+
+/// The name of the method that actually solves a case, as reported by every command: the 1-DOF
+/// cycle comes from Eq. 9 in closed form only when it is symmetric ($C_{l_0} = 0$) with the
+/// paper's kinematics, and from quadrature averaging otherwise (docs/theory.md §2.1); the 3-DOF
+/// method is the one chosen. `cl0` is the derivative set's $C_{l_0}$.
+pub fn method_label(dof: Dof, method: Method, kinematics: Kinematics, cl0: f64) -> &'static str {
+    match (dof, method) {
+        (Dof::One, _) if cl0 == 0.0 && kinematics == Kinematics::Paper => "closed-form",
+        (Dof::One, _) => "averaging",
+        (Dof::Three, Method::Paper) => "paper",
+        (Dof::Three, Method::HarmonicBalance) => "harmonic-balance",
+    }
 }

@@ -213,6 +213,12 @@ impl Outcome {
             Self::NoLimitCycle { .. } => &[],
         }
     }
+
+    /// The cycle a user means by "the" wing-rock amplitude: the smallest stable one (the one a
+    /// disturbance from trim grows into), else the smallest (an unstable threshold).
+    pub fn principal(&self) -> Option<&LimitCycle> {
+        principal(self.cycles())
+    }
 }
 
 /// Linear stability of the trim (the origin, or the offset equilibrium when C_l0 ≠ 0).
@@ -256,4 +262,9 @@ pub struct Prediction {
     /// Linear stability of the trim; `None` if no equilibrium could be found (1-DOF with an
     /// offset C_l0 too large for the exact kinematics).
     pub onset: Option<LinearStability>,
+}
+
+/// [`Outcome::principal`] of a list of cycles sorted by amplitude.
+pub fn principal(cycles: &[LimitCycle]) -> Option<&LimitCycle> {
+    cycles.iter().find(|c| c.stable).or_else(|| cycles.first())
 }

@@ -103,47 +103,110 @@ fn predict_1dof(case: &Case, kinematics: Kinematics) -> Result<(Outcome, Option<
             },
         }
     } else {
-        match averaging::limit_cycles(&model, AMPLITUDE_MAX) {
-            Ok(cycles) => {
-                let cycles = cycles
-                    .iter()
-                    .map(|c| LimitCycle {
-                        amplitude: c.amplitude,
-                        omega: c.omega,
-                        period: c.period,
-                        phi_mean: c.phi_mean,
-                        g: s,
-                        h: 0.0,
-                        beta_phase: 0.0,
-                        psi_phase: 0.0,
-                        stable: c.stability == CycleStability::Stable,
-                        growth_rate: c.growth_rate,
-                        stability_note: AVERAGING_NOTE,
-                        iterations: 0,
-                        residual: 0.0,
-                    })
-                    .collect();
-                let origin = match &onset {
-                    Some(o) if o.origin_stable => ": the trim is stable and every motion decays",
-                    Some(_) => ": the trim is unstable and the motion diverges",
-                    None => "",
-                };
-                Outcome::from_cycles(
-                    cycles,
-                    NoLimitCycleReason::NoAdmissibleRoot {
-                        roots_found: 0,
-                        detail: format!(
-                            "the averaged amplitude rate F(a) has no root on (0, {AMPLITUDE_MAX:.4}] rad{origin}"
-                        ),
-                    },
-                )
-            }
-            Err(e) => Outcome::NoLimitCycle {
-                reason: no_cycle_reason(e)?,
-            },
-        }
+        averaged(&model, AMPLITUDE_MAX, s, onset.as_ref())?
     };
     Ok((outcome, onset))
+}
+
+/// Every cycle of a 1-DOF model on (0, `a_max`] by quadrature averaging (docs/theory.md §2.1);
+/// `g` is |β/φ| (sin α for Eq. 5).
+fn averaged<M: wingrock_dynamics::RollModel>(
+    model: &M,
+    a_max: f64,
+    g: f64,
+    onset: Option<&LinearStability>,
+) -> Result<Outcome, SolverError> {
+    Ok(match averaging::limit_cycles(model, a_max) {
+        Ok(cycles) => {
+            let cycles = cycles
+                .iter()
+                .map(|c| LimitCycle {
+                    amplitude: c.amplitude,
+                    omega: c.omega,
+                    period: c.period,
+                    phi_mean: c.phi_mean,
+                    g,
+                    h: 0.0,
+                    beta_phase: 0.0,
+                    psi_phase: 0.0,
+                    stable: c.stability == CycleStability::Stable,
+                    growth_rate: c.growth_rate,
+                    stability_note: AVERAGING_NOTE,
+                    iterations: 0,
+                    residual: 0.0,
+                })
+                .collect();
+            let origin = match onset {
+                Some(o) if o.origin_stable => ": the trim is stable and every motion decays",
+                Some(_) => ": the trim is unstable and the motion diverges",
+                None => "",
+            };
+            Outcome::from_cycles(
+                cycles,
+                NoLimitCycleReason::NoAdmissibleRoot {
+                    roots_found: 0,
+                    detail: format!("the averaged amplitude rate F(a) has no root on (0, {a_max:.4}] rad{origin}"),
+                },
+            )
+        }
+        Err(e) => Outcome::NoLimitCycle {
+            reason: no_cycle_reason(e)?,
+        },
+    })
+}
+
+/// The limit cycles of a polynomial rolling-moment model (the literature's 1-DOF form,
+/// docs/theory.md §2.1) by quadrature averaging, with the linear stability of its trim.
+///
+/// A softening cubic stiffness ($a_1 < 0 < a_3$: $\omega^2(a) = -(a_1 + 3 a_3 a^2/4)$ vanishes at
+/// $a_s = (-4 a_1 / 3 a_3)^{1/2}$) ends the oscillation at $a_s$, so the roots are searched below
+/// $0.95\,a_s$ (and below [`AMPLITUDE_MAX`]); the 5 % margin keeps the equivalent stiffness
+/// bounded away from zero, where the averaged frequency and with it the quadrature lose accuracy.
+/// `g` of each cycle is 0: the model has no sideslip.
+pub fn predict_roll(model: &wingrock_dynamics::PolynomialRoll) -> Result<Prediction, SolverError> {
+    use wingrock_dynamics::RollModel;
+    let coefficients = [
+        model.phi,
+        model.phi_dot,
+        model.phi3,
+        model.absphi_phidot,
+        model.absphidot_phidot,
+        model.phi2_phidot,
+        model.phi_phidot2,
+    ];
+    if let Some(bad) = coefficients.iter().find(|c| !c.is_finite()) {
+        return Err(SolverError::InvalidInput {
+            field: "polynomial",
+            value: *bad,
+            expected: "finite coefficients",
+        });
+    }
+    if model.phi_ddot(1e-3, 0.0) >= 0.0 {
+        return Ok(Prediction {
+            dof: Dof::One,
+            method: Method::Paper,
+            outcome: Outcome::NoLimitCycle {
+                reason: NoLimitCycleReason::OmegaSquaredNotPositive {
+                    omega_squared: -model.phi,
+                },
+            },
+            onset: None,
+        });
+    }
+    let a_soft = (-4.0 * model.phi / (3.0 * model.phi3)).sqrt();
+    let a_max = if a_soft.is_finite() && a_soft > 0.0 {
+        (0.95 * a_soft).min(AMPLITUDE_MAX)
+    } else {
+        AMPLITUDE_MAX
+    };
+    let onset = linear_stability_roll(model, 0.0).ok().map(|(_, s)| s);
+    let outcome = averaged(model, a_max, 0.0, onset.as_ref())?;
+    Ok(Prediction {
+        dof: Dof::One,
+        method: Method::Paper,
+        outcome: outcome.admissible_only(),
+        onset,
+    })
 }
 
 /// The asymptotic crate reports "no limit cycle" as errors; turn those into reasons and pass
