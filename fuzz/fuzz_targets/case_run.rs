@@ -1,23 +1,15 @@
-//! Fuzz the numerics behind the case files (issue 13): whatever text parses as a `predict` or
-//! `sweep` case is predicted, simulated and swept, with small work budgets. Every run must end
+//! Fuzz the numerics behind the case files: whatever text parses as a `predict` or `sweep`
+//! case (`wingrock-case`) is predicted, simulated and swept, with small work budgets. Every run must end
 //! (the budgets bound it) with a typed outcome, never panic, and report only finite numbers and
 //! admissible limit cycles.
 #![no_main]
-#![allow(dead_code, missing_docs)]
 
 use libfuzzer_sys::fuzz_target;
 use wingrock_dynamics::{Eq5Roll, SimOptions, StopReason, ThreeDof, Verdict, simulate_3dof, simulate_roll};
-use wingrock_solver::{Dof, PredictOptions, admissible, predict};
+use wingrock_case::{RollCase, SweepCase};
+use wingrock_solver::{Dof, admissible, predict, predict_roll};
 use wingrock_sweep::{DetailSelection, Silent, run};
 
-// The parsers live in the CLI binary crate; compile its modules here under the same names so
-// that their `crate::` paths resolve.
-#[path = "../../crates/wingrock-cli/src/case.rs"]
-mod case;
-#[path = "../../crates/wingrock-cli/src/geometry_case.rs"]
-mod geometry_case;
-#[path = "../../crates/wingrock-cli/src/sweep_case.rs"]
-mod sweep_case;
 
 /// Per-run budgets small enough for thousands of executions per minute: 2·10⁴ steps is a
 /// fraction of a second even for 3-DOF, and far more than a reference cycle needs to show its
@@ -44,46 +36,51 @@ fn check_measurement(m: &wingrock_dynamics::LimitCycleMeasurement) {
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
-    if let Ok(c) = case::CaseFile::parse(text, "fuzz") {
-        let dof = match c.dof {
-            case::DofChoice::One => Dof::One,
-            case::DofChoice::Three => Dof::Three,
-        };
-        let opts = PredictOptions {
-            dof,
-            method: c.method,
-            kinematics: c.kinematics,
-        };
-        let sim = SimOptions {
-            max_steps: MAX_STEPS,
-            ..SimOptions::default()
-        };
-        for &a in c.alphas_deg.iter().take(4) {
-            let case = c.case_at(a).expect("a parsed alpha is valid");
-            if let Ok(p) = predict(&case, &opts) {
-                for cycle in p.outcome.cycles() {
+    let sim = SimOptions {
+        max_steps: MAX_STEPS,
+        ..SimOptions::default()
+    };
+    let phi0 = 5f64.to_radians();
+    match RollCase::parse(text, "fuzz", "fuzz") {
+        Ok(RollCase::Derivatives(c)) => {
+            let opts = c.predict_options();
+            for &a in c.alphas_deg.iter().take(4) {
+                let case = c.case_at(a).expect("a parsed alpha is valid");
+                if let Ok(p) = predict(&case, &opts) {
+                    for cycle in p.outcome.cycles() {
+                        assert!(admissible(cycle).is_ok(), "{cycle:?}");
+                    }
+                }
+                let m = match opts.dof {
+                    Dof::One => case.validate_1dof().and_then(|()| {
+                        simulate_roll(&Eq5Roll::from_case(&case, opts.kinematics), phi0, 0.0, &sim)
+                    }),
+                    Dof::Three => case.validate_3dof().and_then(|()| {
+                        simulate_3dof(
+                            &ThreeDof::from_case(&case, opts.kinematics),
+                            [0.0, phi0, 0.0, 0.0, 0.0],
+                            &sim,
+                        )
+                    }),
+                };
+                if let Ok(m) = m {
+                    check_measurement(&m);
+                }
+            }
+        }
+        Ok(RollCase::Polynomial(p)) => {
+            if let Ok(pred) = predict_roll(&p.model) {
+                for cycle in pred.outcome.cycles() {
                     assert!(admissible(cycle).is_ok(), "{cycle:?}");
                 }
             }
-            let phi0 = 5f64.to_radians();
-            let m = match dof {
-                Dof::One => case
-                    .validate_1dof()
-                    .and_then(|()| simulate_roll(&Eq5Roll::from_case(&case, c.kinematics), phi0, 0.0, &sim)),
-                Dof::Three => case.validate_3dof().and_then(|()| {
-                    simulate_3dof(
-                        &ThreeDof::from_case(&case, c.kinematics),
-                        [0.0, phi0, 0.0, 0.0, 0.0],
-                        &sim,
-                    )
-                }),
-            };
-            if let Ok(m) = m {
+            if let Ok(m) = simulate_roll(&p.model, phi0, 0.0, &sim) {
                 check_measurement(&m);
             }
         }
+        Err(_) => {}
     }
-    if let Ok(mut s) = sweep_case::parse(text, "fuzz") {
+    if let Ok(mut s) = SweepCase::parse(text, "fuzz") {
         let n = s.spec.configurations.len() * s.spec.flights.len() * s.spec.alphas.len();
         let small = s
             .spec

@@ -7,8 +7,7 @@
 //! (stability axes), `CY`, `Cl`, `Cm`, `Cn` (body axes; `Cl` positive right wing down, `Cn` nose
 //! right), and `alpha_deg`, `beta_deg`, `pbar` ($pb/2V$), `rbar` ($rb/2V$), body-axis rates.
 
-use crate::derivatives::{build_oracle, load_case};
-use crate::geometry_case::angle_deg;
+use crate::derivatives::{angle_flag, build_oracle, load_case};
 use serde_json::json;
 use std::path::Path;
 use wingrock_aero::FlightState;
@@ -24,8 +23,8 @@ pub fn aero(
     potential: bool,
     json: bool,
 ) -> Result<String, String> {
-    let alpha_deg = angle_deg("--alpha-deg", alpha_deg)?;
-    let beta_deg = angle_deg("--beta-deg", beta_deg)?;
+    let alpha_deg = angle_flag("--alpha-deg", alpha_deg)?;
+    let beta_deg = angle_flag("--beta-deg", beta_deg)?;
     for (name, v) in [("--pbar", pbar), ("--rbar", rbar)] {
         if !v.is_finite() || v.abs() >= 1.0 {
             return Err(format!(
@@ -33,7 +32,8 @@ pub fn aero(
             ));
         }
     }
-    let case = load_case(path, &[alpha_deg])?;
+    let case = load_case(path, &[alpha_deg], "aero")?;
+    let potential = potential || case.potential;
     let oracle = build_oracle(&case, path, potential)?;
     let state =
         FlightState::new(alpha_deg.to_radians(), beta_deg.to_radians(), pbar, 0.0, rbar).map_err(|e| e.to_string())?;

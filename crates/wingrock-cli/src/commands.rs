@@ -1,21 +1,112 @@
 //! The subcommands: read a case, call the library crates, format the result.
 
-use crate::case::{CaseFile, DofChoice, check_alpha};
 use crate::output::{CycleRecord, PredictRecord, RatioRecord, Report, SimulateRecord, fmt_opt, num, table};
 use std::path::Path;
 use std::time::Duration;
+use wingrock_case::{RollCase, check_alpha};
 use wingrock_dynamics::{
     Eq5Roll, LimitCycleMeasurement, STIFF_STEPS_MAX, SimOptions, StopReason, ThreeDof, Verdict, simulate_3dof,
     simulate_roll,
 };
-use wingrock_solver::{Dof, LimitCycle, Outcome, PredictOptions, predict as solve};
+use wingrock_solver::{Dof, LimitCycle, Outcome, Prediction, method_label, predict as solve, predict_roll, principal};
 
-fn method_label(cf: &CaseFile, cl0: f64) -> &'static str {
-    let dof = match cf.dof {
-        DofChoice::One => Dof::One,
-        DofChoice::Three => Dof::Three,
-    };
-    crate::sweep_cmd::method_label(dof, cf.method, cf.kinematics, cl0)
+/// A `predict`/`simulate` case of either kind, with the one call each kind needs.
+struct Roll(RollCase);
+
+impl Roll {
+    fn read(path: &Path, command: &str) -> Result<Self, String> {
+        crate::case::load(path, |t, n| RollCase::parse(t, n, command), RollCase::notes).map(Self)
+    }
+
+    fn name(&self) -> &str {
+        match &self.0 {
+            RollCase::Derivatives(c) => &c.name,
+            RollCase::Polynomial(c) => &c.name,
+        }
+    }
+
+    fn alphas_deg(&self) -> Vec<f64> {
+        match &self.0 {
+            RollCase::Derivatives(c) => c.alphas_deg.clone(),
+            RollCase::Polynomial(c) => vec![c.alpha_deg],
+        }
+    }
+
+    fn dof(&self) -> Dof {
+        match &self.0 {
+            RollCase::Derivatives(c) => c.model.dof,
+            RollCase::Polynomial(_) => Dof::One,
+        }
+    }
+
+    fn dof_number(&self) -> u8 {
+        match self.dof() {
+            Dof::One => 1,
+            Dof::Three => 3,
+        }
+    }
+
+    fn method(&self) -> &'static str {
+        match &self.0 {
+            RollCase::Derivatives(c) => method_label(c.model.dof, c.model.method, c.model.kinematics, c.cl0()),
+            RollCase::Polynomial(_) => "averaging",
+        }
+    }
+
+    /// The time unit of frequencies and periods, when it is not the second.
+    fn time_note(&self) -> Option<&'static str> {
+        match &self.0 {
+            RollCase::Polynomial(c) if c.time_unit_s.is_none() => {
+                Some("time in the model's own unit (no polynomial.time_unit_s): Omega per unit, P in units")
+            }
+            _ => None,
+        }
+    }
+
+    fn polynomial_at(&self, alpha_deg: f64) -> Result<&wingrock_dynamics::PolynomialRoll, String> {
+        match &self.0 {
+            RollCase::Polynomial(c) if (c.alpha_deg - alpha_deg).abs() <= 1e-9 => Ok(&c.model),
+            RollCase::Polynomial(c) => Err(format!(
+                "invalid --alpha-deg = {}: expected {} deg, the angle of attack of the polynomial model",
+                num(alpha_deg),
+                num(c.alpha_deg)
+            )),
+            RollCase::Derivatives(_) => Err("internal: not a polynomial case".into()),
+        }
+    }
+
+    fn predict(&self, alpha_deg: f64) -> Result<Prediction, String> {
+        match &self.0 {
+            RollCase::Derivatives(c) => c
+                .case_at(alpha_deg)
+                .map_err(|e| e.to_string())
+                .and_then(|case| solve(&case, &c.predict_options()).map_err(|e| e.to_string())),
+            RollCase::Polynomial(_) => predict_roll(self.polynomial_at(alpha_deg)?).map_err(|e| e.to_string()),
+        }
+    }
+
+    fn simulate(&self, alpha_deg: f64, phi0: f64, opts: &SimOptions) -> Result<LimitCycleMeasurement, String> {
+        match &self.0 {
+            RollCase::Derivatives(c) => c.case_at(alpha_deg).map_err(|e| e.to_string()).and_then(|case| {
+                match c.model.dof {
+                    Dof::One => case
+                        .validate_1dof()
+                        .and_then(|()| simulate_roll(&Eq5Roll::from_case(&case, c.model.kinematics), phi0, 0.0, opts)),
+                    Dof::Three => case.validate_3dof().and_then(|()| {
+                        simulate_3dof(
+                            &ThreeDof::from_case(&case, c.model.kinematics),
+                            [0.0, phi0, 0.0, 0.0, 0.0],
+                            opts,
+                        )
+                    }),
+                }
+                .map_err(|e| e.to_string())
+            }),
+            RollCase::Polynomial(_) => {
+                simulate_roll(self.polynomial_at(alpha_deg)?, phi0, 0.0, opts).map_err(|e| e.to_string())
+            }
+        }
+    }
 }
 
 pub(crate) fn cycle_record(c: &LimitCycle, three_dof: bool) -> CycleRecord {
@@ -43,12 +134,6 @@ pub(crate) fn stability_label(stable: bool) -> &'static str {
     } else {
         "unstable cycle: a threshold (smaller motions decay, larger grow)"
     }
-}
-
-/// The cycle a user means by "the" wing-rock amplitude: the smallest stable one (the one a
-/// disturbance from trim grows into), else the smallest (an unstable threshold).
-pub(crate) fn principal(cycles: &[LimitCycle]) -> Option<&LimitCycle> {
-    cycles.iter().find(|c| c.stable).or_else(|| cycles.first())
 }
 
 impl PredictRecord {
@@ -113,44 +198,33 @@ impl PredictRecord {
 /// `wingrock predict`. A point that fails is a row with status "error" and its reason; the
 /// other points are computed regardless (issue 13).
 pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
-    let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
-    let opts = PredictOptions {
-        dof: match cf.dof {
-            DofChoice::One => Dof::One,
-            DofChoice::Three => Dof::Three,
-        },
-        method: cf.method,
-        kinematics: cf.kinematics,
-    };
-    let mut records = Vec::with_capacity(cf.alphas_deg.len());
+    let cf = Roll::read(path, "predict")?;
+    let alphas = cf.alphas_deg();
+    let mut records = Vec::with_capacity(alphas.len());
     let mut report = Report {
-        points: cf.alphas_deg.len(),
+        points: alphas.len(),
         ..Report::default()
     };
-    for &alpha_deg in &cf.alphas_deg {
-        let method = method_label(&cf, cf.cl0()).to_string();
-        let solved = cf
-            .case_at(alpha_deg)
-            .map_err(|e| e.to_string())
-            .and_then(|case| solve(&case, &opts).map_err(|e| e.to_string()));
-        let p = match solved {
+    for &alpha_deg in &alphas {
+        let method = cf.method().to_string();
+        let p = match cf.predict(alpha_deg) {
             Ok(p) => p,
             Err(e) => {
                 report.failed += 1;
                 report
                     .first_error
                     .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
-                records.push(PredictRecord::failed(alpha_deg, cf.dof.number(), method, e));
+                records.push(PredictRecord::failed(alpha_deg, cf.dof_number(), method, e));
                 continue;
             }
         };
         let origin_stable = p.onset.as_ref().map(|o| o.origin_stable);
         let rec = match &p.outcome {
             Outcome::LimitCycles(cycles) => {
-                PredictRecord::with_cycles(alpha_deg, cf.dof.number(), method, cycles, origin_stable)
+                PredictRecord::with_cycles(alpha_deg, cf.dof_number(), method, cycles, origin_stable)
             }
             Outcome::NoLimitCycle { reason } => {
-                PredictRecord::without_cycle(alpha_deg, cf.dof.number(), method, reason.to_string(), origin_stable)
+                PredictRecord::without_cycle(alpha_deg, cf.dof_number(), method, reason.to_string(), origin_stable)
             }
         };
         records.push(rec);
@@ -193,7 +267,10 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
         }
     }
     let method = records.first().map_or("", |r| r.method.as_str());
-    let mut out = format!("{}  ({}-DOF, {method})\n", cf.name, cf.dof.number());
+    let mut out = format!("{}  ({}-DOF, {method})\n", cf.name(), cf.dof_number());
+    if let Some(n) = cf.time_note() {
+        out.push_str(&format!("note: {n}\n"));
+    }
     out.push_str(&table(
         &["alpha deg", "A deg", "Omega rad/s", "P s", "stable", "note"],
         &rows,
@@ -290,7 +367,7 @@ pub fn simulate(
     limits: SimulateLimits,
     json: bool,
 ) -> Result<Report, String> {
-    let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
+    let cf = Roll::read(path, "simulate")?;
     if !(phi0_deg.is_finite() && phi0_deg.abs() < 90.0 && phi0_deg != 0.0) {
         return Err(format!(
             "invalid --phi0-deg = {}: expected a nonzero bank angle in (-90, 90) deg",
@@ -329,7 +406,7 @@ pub fn simulate(
     let mut total_used = 0u64;
     let alphas = match alpha_deg {
         Some(a) => vec![check_alpha("--alpha-deg", a).map_err(|e| e.to_string())?],
-        None => cf.alphas_deg.clone(),
+        None => cf.alphas_deg(),
     };
     let phi0 = phi0_deg.to_radians();
     let mut records = Vec::new();
@@ -350,23 +427,8 @@ pub fn simulate(
                 "not simulated: the run's budget of {total_budget} integrator steps (--max-total-steps) is spent"
             ))
         } else {
-            cf.case_at(alpha_deg).map_err(|e| e.to_string())
-        }
-        .and_then(|case| {
-            match cf.dof {
-                DofChoice::One => case
-                    .validate_1dof()
-                    .and_then(|()| simulate_roll(&Eq5Roll::from_case(&case, cf.kinematics), phi0, 0.0, &opts)),
-                DofChoice::Three => case.validate_3dof().and_then(|()| {
-                    simulate_3dof(
-                        &ThreeDof::from_case(&case, cf.kinematics),
-                        [0.0, phi0, 0.0, 0.0, 0.0],
-                        &opts,
-                    )
-                }),
-            }
-            .map_err(|e| e.to_string())
-        });
+            cf.simulate(alpha_deg, phi0, &opts)
+        };
         let m: LimitCycleMeasurement = match simulated {
             Ok(m) => {
                 total_used += m.steps as u64;
@@ -379,7 +441,7 @@ pub fn simulate(
                     .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
                 records.push(SimulateRecord {
                     alpha_deg,
-                    dof: cf.dof.number(),
+                    dof: cf.dof_number(),
                     status: "error",
                     settled: false,
                     stop: None,
@@ -400,7 +462,7 @@ pub fn simulate(
         };
         records.push(SimulateRecord {
             alpha_deg,
-            dof: cf.dof.number(),
+            dof: cf.dof_number(),
             status: verdict_label(m.verdict),
             settled: m.settled,
             stop: Some(m.stop),
@@ -445,10 +507,13 @@ pub fn simulate(
         .collect();
     let mut out = format!(
         "{}  ({}-DOF simulation, phi0 = {} deg)\n",
-        cf.name,
-        cf.dof.number(),
+        cf.name(),
+        cf.dof_number(),
         num(phi0_deg)
     );
+    if let Some(n) = cf.time_note() {
+        out.push_str(&format!("note: {n}\n"));
+    }
     out.push_str(&table(
         &["alpha deg", "status", "A_peak deg", "A1 deg", "P s", "cycles", "modes"],
         &rows,

@@ -9,277 +9,24 @@
 //! effects. The case-file keys and the JSON field names are a public contract. Degrees exist only
 //! here; the library gets radians.
 
-use crate::geometry_case::{RawGeometry, RawLattice, angle_deg, build_geometry, build_lattice, need};
 use crate::output::table;
-use serde::Deserialize;
 use serde_json::{Value, json};
 use std::path::Path;
 use wingrock_aero::average_conditions::{AverageDerivatives, Reading, RecipeOptions, average_derivatives};
-use wingrock_aero::{
-    AeroModel, AxisDerivatives, FlightState, Geometry, LatticeSpec, NonlinearOptions, SolverOptions, Spacing,
-    VortexLatticeOracle,
-};
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawCase {
-    name: Option<String>,
-    units: Option<String>,
-    geometry: Option<RawGeometry>,
-    lattice: Option<RawLattice>,
-    flight: Option<RawFlight>,
-    // Tables of the `predict`/`simulate` contract may share the file. [reference] area and span,
-    // when present, are the reference values of the coefficients; the others are not used here.
-    reference: Option<RawReference>,
-    mass: Option<toml::Value>,
-    derivatives: Option<toml::Value>,
-    model: Option<toml::Value>,
-    vortex_lift: Option<RawVortexLift>,
-    // a sweep case describes a planform too: its sweep tables are named on stderr as unused
-    sweep: Option<toml::Value>,
-    experiment: Option<toml::Value>,
-}
-
-/// `[vortex_lift]`: the average dynamic condition of the report and the effects of the model
-/// (every key optional; defaults: the paper's β_ave = 10°, p̄_ave = 0.01, the paper reading R1,
-/// every effect on, no core drift).
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawVortexLift {
-    beta_ave_deg: Option<f64>,
-    pbar_ave: Option<f64>,
-    reading: Option<String>,
-    sideslip_asymmetry: Option<bool>,
-    rotary: Option<bool>,
-    breakdown: Option<bool>,
-    side_edge: Option<bool>,
-    vortex_span_fraction: Option<f64>,
-    core_height_ratio: Option<f64>,
-    retained_after_breakdown: Option<f64>,
-}
-
-/// The average dynamic condition of the nonlinear report.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct AverageCondition {
-    pub(crate) beta_ave_deg: f64,
-    pub(crate) pbar_ave: f64,
-    pub(crate) reading: Reading,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawFlight {
-    alpha_deg: Option<toml::Value>,
-    mach: Option<f64>,
-    // used by predict/simulate, accepted and ignored here (coefficients are nondimensional)
-    speed: Option<f64>,
-    density: Option<f64>,
-    theta_deg: Option<f64>,
-    gravity: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawReference {
-    area: Option<f64>,
-    span: Option<f64>,
-}
-
-/// A parsed `derivatives` (or `aero`) case.
-pub(crate) struct AeroCase {
-    pub(crate) name: String,
-    pub(crate) geometry: Geometry,
-    pub(crate) spec: LatticeSpec,
-    pub(crate) options: SolverOptions,
-    pub(crate) alphas_deg: Vec<f64>,
-    pub(crate) nonlinear: NonlinearOptions,
-    pub(crate) average: AverageCondition,
-}
-
-fn vortex_lift_options(v: Option<RawVortexLift>) -> Result<(NonlinearOptions, AverageCondition), String> {
-    let v = v.unwrap_or_default();
-    let mut o = NonlinearOptions::default();
-    if let Some(b) = v.sideslip_asymmetry {
-        o.sideslip_asymmetry = b;
-    }
-    if let Some(b) = v.rotary {
-        o.rotary = b;
-    }
-    if let Some(b) = v.breakdown {
-        o.breakdown = b;
-    }
-    if let Some(b) = v.side_edge {
-        o.geometry.side_edge = b;
-    }
-    if let Some(x) = v.vortex_span_fraction {
-        o.geometry.span_fraction = need("vortex_lift.vortex_span_fraction", Some(x), "a fraction in [0, 1]")?;
-    }
-    if let Some(x) = v.core_height_ratio {
-        o.geometry.core_height_ratio = Some(need("vortex_lift.core_height_ratio", Some(x), "a ratio in [0, 2]")?);
-    }
-    if let Some(x) = v.retained_after_breakdown {
-        o.retained_after_breakdown = need("vortex_lift.retained_after_breakdown", Some(x), "a fraction in [0, 1]")?;
-    }
-    o.validate().map_err(|e| format!("vortex_lift: {e}"))?;
-    let beta_ave_deg = match v.beta_ave_deg {
-        None => 10.0,
-        Some(b) if b.is_finite() && b > 0.0 && b < 90.0 => b,
-        Some(b) => {
-            return Err(format!(
-                "invalid vortex_lift.beta_ave_deg = {b}: expected an angle in (0, 90) deg"
-            ));
-        }
-    };
-    let pbar_ave = match v.pbar_ave {
-        None => 0.01,
-        Some(p) if p.is_finite() && p > 0.0 && p < 1.0 => p,
-        Some(p) => {
-            return Err(format!(
-                "invalid vortex_lift.pbar_ave = {p}: expected a rate p b/2V in (0, 1)"
-            ));
-        }
-    };
-    let reading = match v.reading.as_deref() {
-        None | Some("paper") => Reading::Paper,
-        Some("consistent") => Reading::Consistent,
-        Some(r) => {
-            return Err(format!(
-                "invalid vortex_lift.reading = \"{r}\": expected \"paper\" or \"consistent\""
-            ));
-        }
-    };
-    Ok((
-        o,
-        AverageCondition {
-            beta_ave_deg,
-            pbar_ave,
-            reading,
-        },
-    ))
-}
-
-/// A number or a non-empty list of numbers, each an angle of attack in (-90, 90) deg.
-fn alpha_list(field: &str, v: &toml::Value) -> Result<Vec<f64>, String> {
-    let number = |x: &toml::Value| -> Result<f64, String> {
-        match x {
-            toml::Value::Float(f) => angle_deg(field, *f),
-            toml::Value::Integer(i) => angle_deg(field, *i as f64),
-            other => Err(format!(
-                "invalid {field} = {other}: expected a number or a list of numbers (deg)"
-            )),
-        }
-    };
-    match v {
-        toml::Value::Array(items) if items.is_empty() => {
-            Err(format!("invalid {field} = []: expected at least one angle of attack"))
-        }
-        toml::Value::Array(items) => items.iter().map(number).collect(),
-        toml::Value::Table(_) => crate::case::parse_alpha_list(field, v)
-            .map_err(|e| e.0)?
-            .into_iter()
-            .map(|a| angle_deg(field, a))
-            .collect(),
-        other => Ok(vec![number(other)?]),
-    }
-}
-
-/// One line for a TOML parse error: the message, and the line it points at.
-fn parse(text: &str, default_name: &str, cli_alphas: &[f64]) -> Result<AeroCase, String> {
-    let raw: RawCase = toml::from_str(text).map_err(|e| crate::case::one_line_toml_error(&e, text))?;
-    match raw.units.as_deref() {
-        Some("US" | "SI") => {}
-        Some(u) => return Err(format!("invalid units = \"{u}\": expected \"US\" or \"SI\"")),
-        None => return Err("missing key `units`: expected \"US\" or \"SI\"".into()),
-    }
-    let _ = (&raw.mass, &raw.derivatives, &raw.model);
-    let (nonlinear, average) = vortex_lift_options(raw.vortex_lift)?;
-    let g = raw
-        .geometry
-        .ok_or("missing table [geometry]: `wingrock derivatives` needs a planform")?;
-    let reference = raw.reference.unwrap_or(RawReference { area: None, span: None });
-    let geometry = build_geometry(&g, reference.area, reference.span)?;
-
-    // without [lattice], the sweep's default (40 x 24 per semispan, uniform spanwise, cosine
-    // chordwise), so that a sweep case gives the derivatives its sweep used
-    let (spec, wake) = match &raw.lattice {
-        Some(l) => build_lattice(l)?,
-        None => (crate::sweep_case::default_lattice(), wingrock_aero::Wake::BodyX),
-    };
-    for (present, table) in [
-        (raw.sweep.is_some(), "[sweep]"),
-        (raw.experiment.is_some(), "[experiment]"),
-    ] {
-        if present {
-            eprintln!("note: {table} is not used by `wingrock derivatives`");
-        }
-    }
-
-    let flight = raw.flight;
-    let mach = match flight.as_ref().and_then(|f| f.mach) {
-        None => 0.0,
-        Some(m) if m.is_finite() && (0.0..0.99).contains(&m) => m,
-        Some(m) => {
-            return Err(format!(
-                "invalid flight.mach = {m}: expected a Mach number in [0, 0.99) (Prandtl-Glauert)"
-            ));
-        }
-    };
-    if let Some(f) = &flight {
-        for (k, v) in [
-            ("speed", f.speed),
-            ("density", f.density),
-            ("theta_deg", f.theta_deg),
-            ("gravity", f.gravity),
-        ] {
-            if let Some(x) = v {
-                need(&format!("flight.{k}"), Some(x), "a finite number")?;
-            }
-        }
-    }
-    let alphas_deg = if cli_alphas.is_empty() {
-        match flight.and_then(|f| f.alpha_deg) {
-            Some(v) => alpha_list("flight.alpha_deg", &v)?,
-            None => {
-                return Err(
-                    "missing key flight.alpha_deg: expected a number or a list of numbers (deg), or give --alpha-deg"
-                        .into(),
-                );
-            }
-        }
-    } else {
-        cli_alphas
-            .iter()
-            .map(|&a| angle_deg("--alpha-deg", a))
-            .collect::<Result<_, _>>()?
-    };
-    let options = SolverOptions {
-        mach,
-        wake,
-        ..SolverOptions::default()
-    };
-    Ok(AeroCase {
-        name: raw.name.unwrap_or_else(|| default_name.to_string()),
-        geometry,
-        spec,
-        options,
-        alphas_deg,
-        nonlinear,
-        average,
-    })
-}
+use wingrock_aero::{AeroModel, AxisDerivatives, FlightState, NonlinearOptions, Spacing, VortexLatticeOracle};
+use wingrock_case::PlanformCase;
 
 /// Read and parse a case file; `cli_alphas` (deg) replace the file's `flight.alpha_deg`.
-pub(crate) fn load_case(path: &Path, cli_alphas: &[f64]) -> Result<AeroCase, String> {
-    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    parse(&text, &stem, cli_alphas).map_err(|e| format!("{}: {e}", path.display()))
+pub(crate) fn load_case(path: &Path, cli_alphas: &[f64], command: &str) -> Result<PlanformCase, String> {
+    crate::case::load(
+        path,
+        |t, n| PlanformCase::parse(t, n, cli_alphas, command),
+        |c| &c.notes,
+    )
 }
 
 /// The nonlinear oracle of a case: the case's effects, or every effect off for `potential`.
-pub(crate) fn build_oracle(case: &AeroCase, path: &Path, potential: bool) -> Result<VortexLatticeOracle, String> {
+pub(crate) fn build_oracle(case: &PlanformCase, path: &Path, potential: bool) -> Result<VortexLatticeOracle, String> {
     let options = if potential {
         NonlinearOptions::potential()
     } else {
@@ -300,7 +47,7 @@ struct NonlinearRecord {
 
 fn nonlinear_record(
     oracle: &VortexLatticeOracle,
-    case: &AeroCase,
+    case: &PlanformCase,
     alpha: f64,
     beta: f64,
 ) -> Result<NonlinearRecord, String> {
@@ -415,8 +162,9 @@ pub fn derivatives(
     potential: bool,
     json: bool,
 ) -> Result<String, String> {
-    let case = load_case(path, alphas_deg)?;
-    let beta_deg = angle_deg("--beta-deg", beta_deg)?;
+    let case = load_case(path, alphas_deg, "derivatives")?;
+    let potential = potential || case.potential;
+    let beta_deg = beta_flag(beta_deg)?;
     // --potential skips the suction tables (one more pass over the lattice)
     let (oracle, model) = if potential {
         let m = AeroModel::new(case.geometry.clone(), &case.spec, &case.options)
@@ -560,4 +308,21 @@ pub fn derivatives(
         );
     }
     Ok(out)
+}
+
+/// `--beta-deg`: a sideslip in (-90, 90) deg.
+pub(crate) fn beta_flag(beta_deg: f64) -> Result<f64, String> {
+    angle_flag("--beta-deg", beta_deg)
+}
+
+/// An angle flag in (-90, 90) deg.
+pub(crate) fn angle_flag(flag: &str, v: f64) -> Result<f64, String> {
+    if v.is_finite() && v.abs() < 90.0 {
+        Ok(v)
+    } else {
+        Err(format!(
+            "invalid {flag} = {}: expected an angle in (-90, 90) deg",
+            wingrock_case::num(v)
+        ))
+    }
 }

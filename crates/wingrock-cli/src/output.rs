@@ -29,7 +29,7 @@ impl Report {
     }
 }
 
-pub use crate::case::num;
+pub use wingrock_case::num;
 
 /// One limit cycle as printed.
 #[derive(Debug, Clone, Serialize)]

@@ -9,13 +9,12 @@
 
 use crate::output::{PredictRecord, Report, fmt_opt, table};
 use crate::plots::{Chart, Curve, Stroke, chart};
-use crate::sweep_case::{AeroKind, Experiment, SweepCase, parse};
 use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
 use wingrock_aero::Reading;
-use wingrock_dynamics::Kinematics;
-use wingrock_solver::{Criticality, Dof, Method, OuterOutcome};
+use wingrock_case::{Experiment, SweepCase};
+use wingrock_solver::{Criticality, Dof, OuterOutcome, method_label};
 use wingrock_sweep::{AlphaPoint, CycleDetail, Progress, Series, Silent, SweepResult, run};
 
 /// The converged average-condition derivatives of one point (per rad, body axes).
@@ -67,18 +66,8 @@ pub struct SweepRecord {
     pub linear: LinearRecord,
 }
 
-/// The method the solver uses for a case: Eq. 9 in closed form needs a symmetric cycle (C_l0 = 0)
-/// and the paper's kinematics; otherwise the 1-DOF cycle comes from quadrature averaging.
-pub(crate) fn method_label(dof: Dof, method: Method, kinematics: Kinematics, cl0: f64) -> &'static str {
-    match (dof, method) {
-        (Dof::One, _) if cl0 == 0.0 && kinematics == Kinematics::Paper => "closed-form",
-        (Dof::One, _) => "averaging",
-        (Dof::Three, Method::Paper) => "paper",
-        (Dof::Three, Method::HarmonicBalance) => "harmonic-balance",
-    }
-}
-
-fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> SweepRecord {
+fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
+    let alpha_deg = deg(p.alpha);
     let o = &case.spec.options.outer;
     let three = o.dof == Dof::Three;
     let dof = if three { 3 } else { 1 };
@@ -474,12 +463,7 @@ fn reading_name(r: Reading) -> &'static str {
 
 /// `wingrock sweep`.
 pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
-    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let case = parse(&text, &stem).map_err(|e| format!("{}: {e}", path.display()))?;
+    let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
         // Fail before the work, not after it.
@@ -499,13 +483,7 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         run(&case.spec, &Silent)
     }
     .map_err(|e| format!("{}: {e}", path.display()))?;
-    let na = case.alphas_deg.len();
-    let records: Vec<SweepRecord> = result
-        .points
-        .iter()
-        .enumerate()
-        .map(|(k, p)| record(&case, &result, p, case.alphas_deg[k % na]))
-        .collect();
+    let records: Vec<SweepRecord> = result.points.iter().map(|p| record(&case, &result, p)).collect();
     let mut report = Report {
         points: records.len(),
         failed: records.iter().filter(|r| r.predict.status == "error").count(),
@@ -574,10 +552,7 @@ fn write_outputs(dir: &Path, case: &SweepCase, r: &SweepResult, records: &[Sweep
     let o = &case.spec.options.outer;
     let file = ResultsFile {
         case: &case.name,
-        aero: match case.aero {
-            AeroKind::Geometry => "geometry",
-            AeroKind::Derivatives => "derivatives",
-        },
+        aero: case.aero.name(),
         dof: dof_number(case),
         method: method_label(o.dof, o.method, o.kinematics, 0.0),
         reading: match o.reading {

@@ -4,94 +4,12 @@
 //! The case reuses `[geometry]`, `[lattice]`, `[flight]` and `[mass]`, and adds `[unsteady]`
 //! (keys and defaults in docs/unsteady.md). Degrees and dimensional units exist only here.
 
-use crate::case::one_line_toml_error;
-use crate::geometry_case::{RawGeometry, RawLattice, build_geometry, build_lattice, need};
 use crate::plots::{Chart, Curve, Stroke, chart};
-use serde::{Deserialize, Serialize};
+use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
-use wingrock_aero::{LatticeSpec, Spacing};
-use wingrock_unsteady::{
-    FarWake, ForcedRoll, FreeRoll, Kutta, Motion, Progress, RollInertia, RunOutcome, RunStatus, SheetKind,
-    UnsteadyLattice, UnsteadyOptions, separation_default,
-};
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawCase {
-    name: Option<String>,
-    units: Option<String>,
-    reference: Option<RawReference>,
-    geometry: Option<RawGeometry>,
-    lattice: Option<RawLattice>,
-    flight: Option<RawFlight>,
-    mass: Option<RawMass>,
-    unsteady: Option<RawUnsteady>,
-    // sections of sweep and predict cases that this command cannot use: named on stderr
-    model: Option<toml::Value>,
-    sweep: Option<toml::Value>,
-    experiment: Option<toml::Value>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawReference {
-    area: Option<f64>,
-    span: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawFlight {
-    speed: Option<f64>,
-    density: Option<f64>,
-    alpha_deg: Option<toml::Value>,
-    mach: Option<f64>,
-    theta_deg: Option<f64>,
-    gravity: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-#[allow(non_snake_case)]
-struct RawMass {
-    Ixx: Option<f64>,
-    Izz: Option<f64>,
-    Ixz: Option<f64>,
-    mass: Option<f64>,
-    bearing_friction: Option<f64>,
-}
-
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-struct RawUnsteady {
-    motion: Option<String>,
-    time_step: Option<f64>,
-    duration: Option<f64>,
-    wake_length: Option<f64>,
-    core_fraction: Option<f64>,
-    far_wake: Option<String>,
-    kutta: Option<String>,
-    leading_edge_separation: Option<bool>,
-    free_wake: Option<bool>,
-    max_node_speed: Option<f64>,
-    max_wake_rings: Option<i64>,
-    beta_deg: Option<f64>,
-    phi0_deg: Option<f64>,
-    amplitude_deg: Option<f64>,
-    reduced_frequency: Option<f64>,
-    cycles: Option<f64>,
-    hold: Option<f64>,
-    p0: Option<f64>,
-    max_time: Option<f64>,
-    settle_tolerance: Option<f64>,
-    settle_cycles: Option<i64>,
-    decay_floor_deg: Option<f64>,
-}
-
-/// The default unsteady lattice per semispan when `[lattice]` is absent (docs/unsteady.md,
-/// convergence).
-const DEFAULT_LATTICE: (usize, usize) = (8, 8);
+use wingrock_case::{UnsteadyCase, UnsteadyRun};
+use wingrock_unsteady::{Motion, Progress, RunOutcome, RunStatus, SheetKind, UnsteadyLattice, UnsteadyOptions};
 
 struct Setup {
     name: String,
@@ -101,225 +19,6 @@ struct Setup {
     duration: f64,
     /// c_r / V in seconds (None without a speed).
     time_unit_s: Option<f64>,
-    notes: Vec<String>,
-}
-
-fn opt_finite(field: &str, v: Option<f64>) -> Result<Option<f64>, String> {
-    v.map(|x| need(field, Some(x), "a finite number")).transpose()
-}
-
-fn parse(text: &str, motion_flag: Option<&str>, alpha_flag: Option<f64>) -> Result<Setup, String> {
-    let raw: RawCase = toml::from_str(text).map_err(|e| one_line_toml_error(&e, text))?;
-    let mut notes = Vec::new();
-    for (present, section) in [
-        (raw.model.is_some(), "[model]"),
-        (raw.sweep.is_some(), "[sweep]"),
-        (raw.experiment.is_some(), "[experiment]"),
-    ] {
-        if present {
-            notes.push(format!("note: {section} is not used by `wingrock unsteady`"));
-        }
-    }
-    if let Some(u) = &raw.units
-        && u != "US"
-        && u != "SI"
-    {
-        return Err(format!(
-            "invalid units = \"{u}\": expected \"US\" or \"SI\" (any consistent set)"
-        ));
-    }
-    let g = raw
-        .geometry
-        .ok_or("missing table [geometry]: `wingrock unsteady` needs a planform")?;
-    let reference = raw.reference.unwrap_or(RawReference { area: None, span: None });
-    let geometry = build_geometry(&g, reference.area, reference.span)?;
-    let spec = match &raw.lattice {
-        Some(l) => build_lattice(l)?.0,
-        None => LatticeSpec::new(DEFAULT_LATTICE.0, DEFAULT_LATTICE.1, Spacing::Uniform),
-    };
-    let flight = raw.flight;
-    if let Some(f) = &flight {
-        for (k, v) in [("mach", f.mach), ("theta_deg", f.theta_deg), ("gravity", f.gravity)] {
-            if v.is_some() {
-                notes.push(format!(
-                    "note: flight.{k} is not used by `wingrock unsteady` (incompressible, sting-mounted)"
-                ));
-            }
-        }
-    }
-    let alpha_deg = match alpha_flag {
-        Some(a) => a,
-        None => match flight.as_ref().and_then(|f| f.alpha_deg.clone()) {
-            Some(toml::Value::Float(a)) => a,
-            Some(toml::Value::Integer(a)) => a as f64,
-            Some(v) => {
-                return Err(format!(
-                    "invalid flight.alpha_deg = {v}: expected one angle in deg for `wingrock unsteady` (or give --alpha-deg)"
-                ));
-            }
-            None => return Err("missing key flight.alpha_deg: expected an angle in deg, or give --alpha-deg".into()),
-        },
-    };
-    if !(alpha_deg.is_finite() && alpha_deg > -89.0 && alpha_deg < 89.0) {
-        return Err(format!(
-            "invalid alpha_deg = {alpha_deg}: expected an angle in deg within (-89, 89)"
-        ));
-    }
-    let u = raw.unsteady.unwrap_or_default();
-    let motion_name = motion_flag
-        .map(str::to_string)
-        .or(u.motion.clone())
-        .unwrap_or_else(|| "impulsive".into());
-    let mut options = UnsteadyOptions {
-        leading_edge_separation: u
-            .leading_edge_separation
-            .unwrap_or_else(|| separation_default(&geometry)),
-        ..UnsteadyOptions::default()
-    };
-    if let Some(x) = opt_finite("unsteady.time_step", u.time_step)? {
-        options.time_step = x;
-    }
-    if let Some(x) = opt_finite("unsteady.wake_length", u.wake_length)? {
-        options.wake_length = x;
-    }
-    if let Some(x) = opt_finite("unsteady.core_fraction", u.core_fraction)? {
-        options.core_fraction = x;
-    }
-    if let Some(x) = opt_finite("unsteady.max_node_speed", u.max_node_speed)? {
-        options.max_node_speed = x;
-    }
-    if let Some(n) = u.max_wake_rings {
-        options.max_wake_rings = usize::try_from(n)
-            .ok()
-            .filter(|&n| n > 0)
-            .ok_or_else(|| format!("invalid unsteady.max_wake_rings = {n}: expected a whole number >= 1"))?;
-    }
-    if let Some(w) = u.free_wake {
-        options.free_wake = w;
-    }
-    options.far_wake = match u.far_wake.as_deref() {
-        None | Some("semi-infinite") => FarWake::SemiInfinite,
-        Some("truncate") => FarWake::Truncate,
-        Some(o) => {
-            return Err(format!(
-                "invalid unsteady.far_wake = \"{o}\": expected \"semi-infinite\" or \"truncate\""
-            ));
-        }
-    };
-    options.kutta = match u.kutta.as_deref() {
-        None | Some("explicit") => Kutta::Explicit,
-        Some("implicit") => Kutta::Implicit,
-        Some("implicit-trailing-edge") => Kutta::ImplicitTrailingEdge,
-        Some(o) => {
-            return Err(format!(
-                "invalid unsteady.kutta = \"{o}\": expected \"explicit\", \"implicit\" or \"implicit-trailing-edge\""
-            ));
-        }
-    };
-    let alpha = alpha_deg.to_radians();
-    let lattice = UnsteadyLattice::new(&geometry, &spec, alpha, options).map_err(|e| format!("unsteady: {e}"))?;
-    let (s_ref, b_ref, _) = lattice.lattice().reference();
-    let c_r = lattice.lattice().root_chord();
-    let speed = flight.as_ref().and_then(|f| f.speed);
-    let density = flight.as_ref().and_then(|f| f.density);
-    let time_unit_s = match speed {
-        Some(v) => Some(
-            c_r / need("flight.speed", Some(v), "a speed > 0").and_then(|v| {
-                if v > 0.0 {
-                    Ok(v)
-                } else {
-                    Err(format!("invalid flight.speed = {v}: expected a speed > 0"))
-                }
-            })?,
-        ),
-        None => None,
-    };
-    let deg = |field: &str, v: Option<f64>, default: f64| -> Result<f64, String> {
-        Ok(opt_finite(field, v)?.unwrap_or(default).to_radians())
-    };
-    let hold = opt_finite("unsteady.hold", u.hold)?;
-    let (motion, duration) = match motion_name.as_str() {
-        "impulsive" => (
-            Motion::Impulsive {
-                beta: deg("unsteady.beta_deg", u.beta_deg, 0.0)?,
-            },
-            opt_finite("unsteady.duration", u.duration)?.unwrap_or(10.0),
-        ),
-        "forced-roll" => {
-            let k = opt_finite("unsteady.reduced_frequency", u.reduced_frequency)?.unwrap_or(0.1);
-            let cycles = opt_finite("unsteady.cycles", u.cycles)?.unwrap_or(3.0);
-            if !(cycles > 0.0 && cycles <= 1000.0) {
-                return Err(format!(
-                    "invalid unsteady.cycles = {cycles}: expected a number of cycles in (0, 1000]"
-                ));
-            }
-            if k.is_nan() || k <= 0.0 {
-                return Err(format!(
-                    "invalid unsteady.reduced_frequency = {k}: expected k = Omega b / 2V > 0"
-                ));
-            }
-            let f = ForcedRoll {
-                phi0: deg("unsteady.phi0_deg", u.phi0_deg, 0.0)?,
-                amplitude: deg("unsteady.amplitude_deg", u.amplitude_deg, 10.0)?,
-                reduced_frequency: k,
-                hold: hold.unwrap_or(5.0),
-            };
-            let period = std::f64::consts::PI * b_ref / k;
-            (Motion::ForcedRoll(f), f.hold + cycles * period)
-        }
-        "free-roll" => {
-            let m = raw.mass.as_ref().ok_or("missing table [mass]: free-roll needs Ixx")?;
-            let ixx = need("mass.Ixx", m.Ixx, "the roll inertia about the body x axis (> 0)")?;
-            for (k, v) in [("Izz", m.Izz), ("Ixz", m.Ixz), ("mass", m.mass)] {
-                if v.is_some() {
-                    notes.push(format!("note: mass.{k} is not used by the 1-DOF free-to-roll rig"));
-                }
-            }
-            let v = speed.ok_or("missing key flight.speed: free-roll needs the tunnel speed")?;
-            let rho = density.ok_or("missing key flight.density: free-roll needs the air density")?;
-            let cf = opt_finite("mass.bearing_friction", m.bearing_friction)?.unwrap_or(0.0);
-            // S and b from the lattice are in root chords: back to the case's units
-            let inertia = RollInertia::from_dimensional(rho, v, ixx, cf, s_ref * c_r * c_r, b_ref * c_r, c_r)
-                .map_err(|e| format!("unsteady: {e}"))?;
-            let mut f = FreeRoll::new(deg("unsteady.phi0_deg", u.phi0_deg, 5.0)?, inertia);
-            if let Some(h) = hold {
-                f.hold = h;
-            }
-            if let Some(p) = opt_finite("unsteady.p0", u.p0)? {
-                f.p0 = p;
-            }
-            if let Some(t) = opt_finite("unsteady.max_time", u.max_time)? {
-                f.max_time = t;
-            }
-            if let Some(t) = opt_finite("unsteady.settle_tolerance", u.settle_tolerance)? {
-                f.settle_tolerance = t;
-            }
-            if let Some(n) = u.settle_cycles {
-                f.settle_cycles = usize::try_from(n)
-                    .ok()
-                    .filter(|&n| n > 0)
-                    .ok_or_else(|| format!("invalid unsteady.settle_cycles = {n}: expected a whole number >= 1"))?;
-            }
-            if let Some(d) = opt_finite("unsteady.decay_floor_deg", u.decay_floor_deg)? {
-                f.decay_floor = d.to_radians();
-            }
-            (Motion::FreeRoll(f), 0.0)
-        }
-        other => {
-            return Err(format!(
-                "invalid motion = \"{other}\": expected \"impulsive\", \"forced-roll\" or \"free-roll\""
-            ));
-        }
-    };
-    Ok(Setup {
-        name: raw.name.unwrap_or_else(|| "unsteady case".into()),
-        alpha_deg,
-        lattice,
-        motion,
-        duration,
-        time_unit_s,
-        notes,
-    })
 }
 
 /// The `--json` contract of `wingrock unsteady`.
@@ -389,11 +88,24 @@ pub fn unsteady(
     out_dir: Option<&Path>,
     json: bool,
 ) -> Result<String, String> {
-    let text = crate::case::read_case_text(case).map_err(|e| e.0)?;
-    let setup = parse(&text, motion, alpha_deg).map_err(|e| format!("{}: {e}", case.display()))?;
-    for n in &setup.notes {
+    let parsed = crate::case::load(case, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
+    let UnsteadyRun {
+        lattice,
+        motion,
+        duration,
+        notes,
+    } = parsed.build().map_err(|e| format!("{}: {e}", case.display()))?;
+    for n in &notes {
         eprintln!("{n}");
     }
+    let setup = Setup {
+        name: parsed.name,
+        alpha_deg: parsed.alpha_deg,
+        lattice,
+        motion,
+        duration,
+        time_unit_s: parsed.time_unit_s,
+    };
     let bar = std::io::stderr().is_terminal().then(|| {
         let b = indicatif::ProgressBar::new(1000);
         if let Ok(style) =
@@ -618,50 +330,4 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
         write(name, &svg)?;
     }
     Ok(())
-}
-
-#[cfg(test)]
-mod tests {
-    use super::parse;
-
-    const CASE: &str = r#"
-name = "t"
-[geometry]
-planform = "delta"
-sweep_deg = 80.0
-root_chord = 1.0
-moment_ref_x = 0.6
-[lattice]
-n_span = 2
-n_chord = 2
-[flight]
-speed = 50.0
-density = 0.002377
-alpha_deg = 20.0
-[mass]
-Ixx = 2.7e-4
-"#;
-
-    #[test]
-    fn bad_keys_are_named() {
-        for (extra, key) in [
-            ("[unsteady]\ntime_step = -1.0\n", "time_step"),
-            ("[unsteady]\nmotion = \"spin\"\n", "motion"),
-            ("[unsteady]\nkutta = \"maybe\"\n", "unsteady.kutta"),
-            ("[unsteady]\nbogus = 1.0\n", "bogus"),
-            (
-                "[unsteady]\nreduced_frequency = -0.1\nmotion = \"forced-roll\"\n",
-                "reduced_frequency",
-            ),
-        ] {
-            let e = parse(&format!("{CASE}{extra}"), None, None).err().unwrap();
-            assert!(e.contains(key), "{e} should name {key}");
-        }
-    }
-
-    #[test]
-    fn a_list_of_alphas_is_refused() {
-        let text = CASE.replace("alpha_deg = 20.0", "alpha_deg = [10.0, 20.0]");
-        assert!(parse(&text, None, None).err().unwrap().contains("flight.alpha_deg"));
-    }
 }

@@ -10,15 +10,11 @@
 //! comparison whose tolerance is not met makes the command exit non-zero; a documented
 //! disagreement with an experiment (the aerodynamic model's limits) is reported, not failed.
 
-use crate::case::CaseFile;
-use crate::sweep_case;
 use std::f64::consts::PI;
 use std::path::Path;
-use wingrock_asymptotic::averaging;
-use wingrock_dynamics::{
-    Eq5Roll, Kinematics, PolynomialRoll, SimOptions, ThreeDof, Verdict, simulate_3dof, simulate_roll,
-};
-use wingrock_solver::{AMPLITUDE_MAX, Dof, Outcome, PredictOptions, predict};
+use wingrock_case::{PredictCase, SweepCase};
+use wingrock_dynamics::{Eq5Roll, Kinematics, SimOptions, ThreeDof, Verdict, simulate_3dof, simulate_roll};
+use wingrock_solver::{Outcome, PredictOptions, predict, predict_roll};
 use wingrock_sweep::{Silent, run};
 
 const DELTA80: &str = include_str!("../../../fixtures/delta80_derivatives.toml");
@@ -76,23 +72,20 @@ fn judged(
     }
 }
 
-fn case(text: &str, name: &str) -> Result<CaseFile, String> {
-    CaseFile::parse(text, name).map_err(|e| format!("fixture {name}: {e}"))
+fn case(text: &str, name: &str) -> Result<PredictCase, String> {
+    PredictCase::parse(text, name, "validate").map_err(|e| format!("fixture {name}: {e}"))
+}
+
+fn sweep_case(text: &str, name: &str) -> Result<SweepCase, String> {
+    SweepCase::parse(text, name).map_err(|e| format!("fixture {name}: {e}"))
 }
 
 fn only_cycle(o: &Outcome) -> Result<&wingrock_solver::LimitCycle, String> {
     o.cycles().first().ok_or_else(|| "no limit cycle".to_string())
 }
 
-fn opts(cf: &CaseFile) -> PredictOptions {
-    PredictOptions {
-        dof: match cf.dof {
-            crate::case::DofChoice::One => Dof::One,
-            crate::case::DofChoice::Three => Dof::Three,
-        },
-        method: cf.method,
-        kinematics: cf.kinematics,
-    }
+fn opts(cf: &PredictCase) -> PredictOptions {
+    cf.predict_options()
 }
 
 /// The core: closed forms, averaging and HB1 against the reference values of docs/theory.md §4 and the time domain.
@@ -101,7 +94,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     // docs/theory.md §4.1: Ω = 5.8493 rad/s, A = 0.61598 rad, P = 1.0742 s (printed to 5 digits; the
     // fixture's b = 0.35265 ft, S = 0.17633 ft² are the rounded 0.3527, 0.1763 of docs/theory.md §4.1 refined).
     let cf = case(DELTA80, "delta80_derivatives.toml")?;
-    let c = cf.case_at(30.0).map_err(|e| e.0)?;
+    let c = cf.case_at(30.0).map_err(|e| e.to_string())?;
     let p = predict(&c, &opts(&cf)).map_err(|e| e.to_string())?;
     let cy = only_cycle(&p.outcome)?;
     rows.push(judged(
@@ -155,7 +148,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     ));
 
     let si = case(DELTA80_SI, "delta80_derivatives_si.toml")?;
-    let p_si = predict(&si.case_at(30.0).map_err(|e| e.0)?, &opts(&si)).map_err(|e| e.to_string())?;
+    let p_si = predict(&si.case_at(30.0).map_err(|e| e.to_string())?, &opts(&si)).map_err(|e| e.to_string())?;
     let a_si = only_cycle(&p_si.outcome)?.amplitude;
     // Exact unit definitions: only rounding of the converted inputs (printed to 8+ digits).
     rows.push(judged(
@@ -169,7 +162,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     ));
 
     let th = case(THRESHOLD, "delta80_threshold_cycle.toml")?;
-    let p_th = predict(&th.case_at(30.0).map_err(|e| e.0)?, &opts(&th)).map_err(|e| e.to_string())?;
+    let p_th = predict(&th.case_at(30.0).map_err(|e| e.to_string())?, &opts(&th)).map_err(|e| e.to_string())?;
     let t = only_cycle(&p_th.outcome)?;
     let mut row = judged(
         "unstable threshold cycle A = π/10, rad",
@@ -186,7 +179,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     rows.push(row);
 
     let off = case(OFFSET, "delta80_offset.toml")?;
-    let oc = off.case_at(30.0).map_err(|e| e.0)?;
+    let oc = off.case_at(30.0).map_err(|e| e.to_string())?;
     let p_off = predict(&oc, &opts(&off)).map_err(|e| e.to_string())?;
     let o = only_cycle(&p_off.outcome)?;
     let m = simulate_roll(
@@ -207,7 +200,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
     ));
 
     let fw = case(FLYING_WING, "flying_wing_3dof.toml")?;
-    let fc = fw.case_at(25.0).map_err(|e| e.0)?;
+    let fc = fw.case_at(25.0).map_err(|e| e.to_string())?;
     let p_fw = predict(&fc, &opts(&fw)).map_err(|e| e.to_string())?;
     let h = only_cycle(&p_fw.outcome)?;
     let m = simulate_3dof(
@@ -237,7 +230,7 @@ fn core_rows(rows: &mut Vec<Row>) -> Result<(), String> {
         "",
     ));
     let fp = case(FLYING_WING_PAPER, "flying_wing_3dof_paper.toml")?;
-    let p_fp = predict(&fp.case_at(25.0).map_err(|e| e.0)?, &opts(&fp)).map_err(|e| e.to_string())?;
+    let p_fp = predict(&fp.case_at(25.0).map_err(|e| e.to_string())?, &opts(&fp)).map_err(|e| e.to_string())?;
     let pa = only_cycle(&p_fp.outcome)?;
     rows.push(Row {
         check: "3-DOF paper Eqs. 19-22 against the same simulation".into(),
@@ -261,7 +254,7 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
             "[model]\ndof = 1",
             &format!("[model]\nreading = \"{reading}\"\ndof = 1"),
         );
-        let sc = sweep_case::parse(&text, "delta80")?;
+        let sc = sweep_case(&text, "delta80")?;
         let r = run(&sc.spec, &Silent).map_err(|e| e.to_string())?;
         let a = r.points[0].cycle().map_or(f64::NAN, |c| c.amplitude);
         // The values of docs/theory.md §4.1 are for b = 2 tan 10°, S = tan 10° exactly; the fixture's 5-digit
@@ -279,7 +272,7 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
             " rad",
         ));
     }
-    let sc = sweep_case::parse(TABLE_SWEEP, "delta80_table_sweep")?;
+    let sc = sweep_case(TABLE_SWEEP, "delta80_table_sweep")?;
     let r = run(&sc.spec, &Silent).map_err(|e| e.to_string())?;
     let s = &r.series[0];
     let onset = s.onset_alpha().map_or(f64::NAN, |o| o.alpha.to_degrees());
@@ -314,38 +307,14 @@ fn iteration_rows(rows: &mut Vec<Row>) -> Result<(), String> {
 /// The literature's derivative-level case: Nayfeh, Elzebda & Mook's α = 25° rolling-moment
 /// polynomial of the 80° delta, averaging against the time domain.
 fn literature_rows(rows: &mut Vec<Row>) -> Result<(), String> {
-    let v: toml::Table = toml::from_str(NAYFEH).map_err(|e| format!("fixture nayfeh1989: {e}"))?;
-    let m = v
-        .get("model")
-        .and_then(|m| m.as_table())
-        .ok_or("fixture nayfeh1989: no [model]")?;
-    let get = |k: &str| {
-        m.get(k)
-            .and_then(|x| x.as_float())
-            .ok_or(format!("fixture nayfeh1989: model.{k}"))
+    let wingrock_case::RollCase::Polynomial(case) = wingrock_case::RollCase::parse(NAYFEH, "nayfeh1989", "validate")
+        .map_err(|e| format!("fixture nayfeh1989: {e}"))?
+    else {
+        return Err("fixture nayfeh1989: expected a [polynomial] case".into());
     };
-    let (c1, c2) = (get("C1")?, get("C2")?);
-    // φ'' = C1 C_l − C2 φ' with C_l = a1 φ + a2 φ' + a3 φ³ + a4 φ² φ' + a5 φ φ'² (time and
-    // rate nondimensional; the fixture gives the source).
-    let model = PolynomialRoll {
-        phi: c1 * get("a1")?,
-        phi_dot: c1 * get("a2")? - c2,
-        phi3: c1 * get("a3")?,
-        phi2_phidot: c1 * get("a4")?,
-        phi_phidot2: c1 * get("a5")?,
-        ..Default::default()
-    };
-    // The cubic stiffness softens (a1 < 0 < a3): ω²(a) = −C1(a1 + 3a3a²/4) vanishes at
-    // a = (−4a1/3a3)^½ ≈ 1.017 rad, so roots are searched below 95 % of that.
-    let a_soft = (-4.0 * model.phi / (3.0 * model.phi3)).sqrt();
-    let a_max = if a_soft.is_finite() {
-        0.95 * a_soft
-    } else {
-        AMPLITUDE_MAX
-    }
-    .min(AMPLITUDE_MAX);
-    let cycles = averaging::limit_cycles(&model, a_max).map_err(|e| e.to_string())?;
-    let a = cycles.first().map_or(f64::NAN, |c| c.amplitude);
+    let model = case.model;
+    let p = predict_roll(&model).map_err(|e| e.to_string())?;
+    let a = p.outcome.cycles().first().map_or(f64::NAN, |c| c.amplitude);
     let sim = simulate_roll(&model, 0.05, 0.0, &SimOptions::default()).map_err(|e| e.to_string())?;
     let eps = model.phi_dot / (-model.phi).sqrt();
     // Not asserted: the damping is weak (ε = μ1/ω ≈ 0.07, an O(ε²) ≈ 0.5 % effect), but the
@@ -395,7 +364,7 @@ fn geometry_rows(rows: &mut Vec<Row>) -> Result<(), String> {
             "76° delta and 76° cropped delta rock over a band of α < 10° wide (paper Figs. 5-6)",
         ),
     ] {
-        let sc = sweep_case::parse(text, fixture)?;
+        let sc = sweep_case(text, fixture)?;
         let r = run(&sc.spec, &Silent).map_err(|e| e.to_string())?;
         for s in &r.series {
             let conf = &r.configurations[s.configuration];

@@ -96,6 +96,7 @@ fn the_graph_is_the_workspace() {
         "wingrock-aero",
         "wingrock-sweep",
         "wingrock-unsteady",
+        "wingrock-case",
         "wingrock-cli",
     ] {
         assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
@@ -170,6 +171,38 @@ fn unsteady_builds_only_on_aero() {
         BTreeSet::from(["wingrock-aero", "wingrock-model"]),
         "wingrock-unsteady links {linked:?}"
     );
+}
+
+/// The case schema is the top library layer: it builds the input types of every library crate
+/// (so it may depend on all of them), but only the CLI depends on it, and it brings in nothing
+/// of IO or rendering (JSON, CSV, plots, terminals, argument parsing): it parses text into
+/// structs, and the CLI reads the files.
+#[test]
+fn the_case_schema_sits_below_the_cli_and_does_no_io() {
+    let g = workspace();
+    for (krate, kinds) in &g {
+        for (kind, deps) in kinds {
+            assert!(
+                krate == "wingrock-cli" || !deps.contains("wingrock-case"),
+                "{krate} has a {kind} dependency on wingrock-case: only the CLI reads case files"
+            );
+        }
+    }
+    let linked = closure(&g, "wingrock-case");
+    for forbidden in ["wingrock-cli", "serde_json", "csv", "plotters", "indicatif", "clap"] {
+        assert!(!linked.contains(forbidden), "wingrock-case links {forbidden}");
+    }
+    // No file IO in its sources: it parses `&str`.
+    let src = concat!(env!("CARGO_MANIFEST_DIR"), "/../wingrock-case/src");
+    for entry in std::fs::read_dir(src).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for line in text.lines().filter(|l| !l.trim_start().starts_with("//")) {
+            for io in ["std::fs", "File::", "std::io", "read_to_string"] {
+                assert!(!line.contains(io), "{}: file IO ({io}): {line}", path.display());
+            }
+        }
+    }
 }
 
 #[test]
