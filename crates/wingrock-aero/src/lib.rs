@@ -70,10 +70,12 @@ pub use wingrock_model::{
 // Vortex lift and nonlinear lateral aerodynamics: suction → vortex lift → breakdown →
 // the nonlinear oracle.
 pub mod breakdown;
+pub mod effects;
 pub mod nonlinear;
 pub mod suction;
 pub mod vortex_lift;
 pub use breakdown::{BreakdownCorrelation, SideConditions};
+pub use effects::{EffectRung, effect_ladder};
 pub use nonlinear::{NonlinearAero, NonlinearLoads, NonlinearOptions, VortexLatticeOracle};
 pub use suction::{LeadingEdgeStation, Side, SideEdgeElement, SuctionDistribution, SuctionModel};
 pub use vortex_lift::{VortexLiftGeometry, VortexLiftIncrement, polhamus_lift};

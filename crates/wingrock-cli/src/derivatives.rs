@@ -13,7 +13,9 @@ use crate::output::table;
 use serde_json::{Value, json};
 use std::path::Path;
 use wingrock_aero::average_conditions::{AverageDerivatives, Reading, RecipeOptions, average_derivatives};
-use wingrock_aero::{AeroModel, AxisDerivatives, FlightState, NonlinearOptions, Spacing, VortexLatticeOracle};
+use wingrock_aero::{
+    AeroModel, AxisDerivatives, FlightState, NonlinearOptions, Spacing, VortexLatticeOracle, effect_ladder,
+};
 use wingrock_case::PlanformCase;
 
 /// Read and parse a case file; `cli_alphas` (deg) replace the file's `flight.alpha_deg`.
@@ -59,17 +61,11 @@ fn nonlinear_record(
     let state = FlightState::steady(alpha, beta).map_err(|e| e.to_string())?;
     let at = oracle.evaluate(&state);
     let derivatives = average_derivatives(oracle, alpha, b, p, &recipe).map_err(|e| e.to_string())?;
-    let mut effects = Vec::new();
-    let mut ladder = NonlinearOptions::ladder(case.nonlinear.geometry.core_height_ratio);
-    // the ladder's last rung is the defaults; end it on the case's own options instead
-    ladder.push(("case options", case.nonlinear.clone()));
-    for (label, mut opts) in ladder {
-        opts.geometry.span_fraction = case.nonlinear.geometry.span_fraction;
-        opts.retained_after_breakdown = case.nonlinear.retained_after_breakdown;
-        let o = oracle.with_options(opts).map_err(|e| e.to_string())?;
-        let d = average_derivatives(&o, alpha, b, p, &recipe).map_err(|e| e.to_string())?;
-        effects.push((label, d, o.evaluate(&state).loads.stability.lift));
-    }
+    let effects = effect_ladder(oracle, alpha, beta, b, p, &recipe)
+        .map_err(|e| e.to_string())?
+        .into_iter()
+        .map(|r| (r.label, r.derivatives, r.lift))
+        .collect();
     Ok(NonlinearRecord {
         lift: at.loads.stability.lift,
         derivatives,

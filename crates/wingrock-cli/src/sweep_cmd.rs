@@ -221,40 +221,22 @@ struct ResultsFile<'a> {
 struct MissingDetail {
     configuration: String,
     alpha_deg: f64,
-    reason: &'static str,
+    reason: String,
 }
 
-/// The requested detail α of each series that has no detail: no converged limit cycle there, or
-/// no swept α within the match tolerance.
+/// The requested detail α of each configuration that has no detail, and why.
 fn missing_details(case: &SweepCase, r: &SweepResult) -> Vec<MissingDetail> {
     let wingrock_sweep::DetailSelection::Alphas(list) = &case.spec.options.details else {
         return Vec::new();
     };
-    let mut out = Vec::new();
-    for (k, conf) in r.configurations.iter().enumerate() {
-        for &a in list {
-            let done = r
-                .details
-                .iter()
-                .any(|d| d.configuration == k && (d.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
-            if !done {
-                let swept = r
-                    .points
-                    .iter()
-                    .any(|p| p.configuration == k && (p.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
-                out.push(MissingDetail {
-                    configuration: conf.name.clone(),
-                    alpha_deg: a.to_degrees(),
-                    reason: if swept {
-                        "no converged limit cycle at this alpha, so no loop, history or phase plot"
-                    } else {
-                        "this alpha is not among the swept ones"
-                    },
-                });
-            }
-        }
-    }
-    out
+    r.missing_details(list)
+        .into_iter()
+        .map(|m| MissingDetail {
+            configuration: r.configurations[m.configuration].name.clone(),
+            alpha_deg: m.alpha.to_degrees(),
+            reason: m.reason.to_string(),
+        })
+        .collect()
 }
 
 #[derive(Serialize)]

@@ -97,6 +97,7 @@ fn the_graph_is_the_workspace() {
         "wingrock-sweep",
         "wingrock-unsteady",
         "wingrock-case",
+        "wingrock-validation",
         "wingrock-cli",
     ] {
         assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
@@ -174,19 +175,27 @@ fn unsteady_builds_only_on_aero() {
 }
 
 /// The case schema is the top library layer: it builds the input types of every library crate
-/// (so it may depend on all of them), but only the CLI depends on it, and it brings in nothing
-/// of IO or rendering (JSON, CSV, plots, terminals, argument parsing): it parses text into
-/// structs, and the CLI reads the files.
+/// (so it may depend on all of them), but only the CLI and the validation harness depend on it,
+/// and it brings in nothing of IO or rendering (JSON, CSV, plots, terminals, argument parsing):
+/// it parses text into structs, and the CLI reads the files.
 #[test]
 fn the_case_schema_sits_below_the_cli_and_does_no_io() {
     let g = workspace();
     for (krate, kinds) in &g {
         for (kind, deps) in kinds {
             assert!(
-                krate == "wingrock-cli" || !deps.contains("wingrock-case"),
-                "{krate} has a {kind} dependency on wingrock-case: only the CLI reads case files"
+                matches!(krate.as_str(), "wingrock-cli" | "wingrock-validation") || !deps.contains("wingrock-case"),
+                "{krate} has a {kind} dependency on wingrock-case: only the CLI and the validation harness read case files"
+            );
+            assert!(
+                krate == "wingrock-cli" || !deps.contains("wingrock-validation"),
+                "{krate} has a {kind} dependency on wingrock-validation: only the CLI runs it"
             );
         }
+    }
+    let harness = closure(&g, "wingrock-validation");
+    for forbidden in ["wingrock-cli", "serde_json", "csv", "plotters", "indicatif", "clap"] {
+        assert!(!harness.contains(forbidden), "wingrock-validation links {forbidden}");
     }
     let linked = closure(&g, "wingrock-case");
     for forbidden in ["wingrock-cli", "serde_json", "csv", "plotters", "indicatif", "clap"] {

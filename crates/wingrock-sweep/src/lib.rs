@@ -33,7 +33,10 @@ pub use detail::{AverageEllipse, CycleDetail, TimeHistory, cycle_detail};
 pub use error::SweepError;
 pub use oracle::{AeroSource, PotentialFlow, SharedModel};
 pub use progress::{Progress, Silent};
-pub use results::{AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, Series, SweepResult, Timing};
+pub use results::{
+    AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, MissingDetail, MissingDetailReason, Series, SweepResult,
+    Timing,
+};
 pub use run::run;
 pub use spec::{
     ALPHA_MATCH, Configuration, DetailOptions, DetailSelection, FlightPoint, MAX_POINTS, Pitch, SweepOptions, SweepSpec,

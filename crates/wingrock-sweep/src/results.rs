@@ -146,7 +146,63 @@ pub struct SweepResult {
     pub timing: Timing,
 }
 
+/// A requested cycle detail (`DetailSelection::Alphas`) that the sweep could not give.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MissingDetail {
+    /// Index into [`SweepResult::configurations`].
+    pub configuration: usize,
+    /// The requested α, rad.
+    pub alpha: f64,
+    /// Why there is none.
+    pub reason: MissingDetailReason,
+}
+
+/// Why a requested cycle detail is missing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MissingDetailReason {
+    /// The α was swept, but no point of the configuration there has a converged limit cycle.
+    NoLimitCycle,
+    /// No swept α matches within [`ALPHA_MATCH`](crate::spec::ALPHA_MATCH).
+    NotSwept,
+}
+
+impl std::fmt::Display for MissingDetailReason {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::NoLimitCycle => "no converged limit cycle at this alpha, so no loop, history or phase plot",
+            Self::NotSwept => "this alpha is not among the swept ones",
+        })
+    }
+}
+
 impl SweepResult {
+    /// The requested detail α (`requested`, rad; `DetailSelection::Alphas`) of each
+    /// configuration that got no detail, with the reason, configuration-major.
+    pub fn missing_details(&self, requested: &[f64]) -> Vec<MissingDetail> {
+        use crate::spec::ALPHA_MATCH;
+        let mut out = Vec::new();
+        for k in 0..self.configurations.len() {
+            for &a in requested {
+                let near = |x: f64| (x - a).abs() <= ALPHA_MATCH;
+                if self.details.iter().any(|d| d.configuration == k && near(d.alpha)) {
+                    continue;
+                }
+                let swept = self.points.iter().any(|p| p.configuration == k && near(p.alpha));
+                out.push(MissingDetail {
+                    configuration: k,
+                    alpha: a,
+                    reason: if swept {
+                        MissingDetailReason::NoLimitCycle
+                    } else {
+                        MissingDetailReason::NotSwept
+                    },
+                });
+            }
+        }
+        out
+    }
+
     /// The points of one series, in α input order.
     pub fn series_points(&self, configuration: usize, flight: usize) -> impl Iterator<Item = &AlphaPoint> {
         self.points
