@@ -468,7 +468,8 @@ pub fn simulate(
             stop: Some(m.stop),
             amplitude_deg: Some(m.amplitude_peak.to_degrees()),
             amplitude1_deg: Some(m.amplitude_first_harmonic.to_degrees()),
-            period_s: m.period,
+            // a motion that decays to rest has no cycle whose period could be reported
+            period_s: m.period.filter(|_| m.verdict != Verdict::Decays),
             phi_mean_deg: Some(m.phi_mean.to_degrees()),
             cycles: Some(m.cycles),
             time_s: Some(m.time),

@@ -136,7 +136,8 @@ pub struct SimulateRecord {
     pub amplitude_deg: Option<f64>,
     /// First-harmonic roll amplitude over the last cycle, deg (null for an error).
     pub amplitude1_deg: Option<f64>,
-    /// Period from successive maxima, s (null if no complete cycle).
+    /// Period from successive maxima, s (null if no complete cycle, or if the motion decays to
+    /// rest: the spacing of the maxima of a vanishing motion is not the period of any cycle).
     pub period_s: Option<f64>,
     /// Mean bank angle, deg (null for an error).
     pub phi_mean_deg: Option<f64>,
@@ -192,6 +193,28 @@ pub fn table(header: &[&str], rows: &[Vec<String>]) -> String {
         out.push_str(&line(r.clone()));
     }
     out
+}
+
+/// Longest note kept inside a table row; longer ones become numbered notes below the table, so
+/// that a table row fits an 80-column terminal and the reason is still read whole.
+pub const NOTE_WIDTH: usize = 40;
+
+/// `text` if it fits [`NOTE_WIDTH`], else a reference `[k]` to it, pushed onto `notes`.
+pub fn footnote(notes: &mut Vec<String>, text: String) -> String {
+    if text.chars().count() <= NOTE_WIDTH {
+        return text;
+    }
+    notes.push(text);
+    format!("[{}] below", notes.len())
+}
+
+/// The numbered notes, one per line.
+pub fn footnotes(notes: &[String]) -> String {
+    notes
+        .iter()
+        .enumerate()
+        .map(|(k, n)| format!("[{}] {n}\n", k + 1))
+        .collect()
 }
 
 /// Format an optional number with `digits` decimals, or "-".

@@ -108,6 +108,9 @@ pub struct Chart<'a> {
     pub subtitle: &'a str,
     /// Room above the data for the legend, as a fraction of the y range.
     pub headroom: f64,
+    /// Drawn across the plot area when no line (solid or dashed curve) has a point: why the
+    /// frame is empty. Empty: none.
+    pub empty_note: &'a str,
 }
 
 /// Draw `curves` into an SVG document.
@@ -159,6 +162,23 @@ fn draw(root: &Area<'_>, c: &Chart<'_>, curves: &[Curve]) -> Result<(), DrawingA
         .axis_desc_style(("sans-serif", 17))
         .light_line_style(WHITE.mix(0.0))
         .draw()?;
+    // markers are measurements: the note is about the lines (the computed curves)
+    let no_data = curves
+        .iter()
+        .filter(|c| c.stroke != Stroke::Filled)
+        .all(|c| c.points.iter().flatten().next().is_none());
+    if no_data && !c.empty_note.is_empty() {
+        let (xm, ym) = (0.5 * (x0 + x1), 0.5 * (y0 + y1));
+        chart.draw_series(std::iter::once(Text::new(
+            c.empty_note.to_string(),
+            (xm, ym),
+            ("sans-serif", 18)
+                .into_font()
+                .into_text_style(&body)
+                .pos(Pos::new(HPos::Center, VPos::Center))
+                .color(&RGBColor(90, 90, 90)),
+        )))?;
+    }
     let mut any_label = false;
     for curve in curves {
         let col = color(curve.color);
@@ -166,7 +186,13 @@ fn draw(root: &Area<'_>, c: &Chart<'_>, curves: &[Curve]) -> Result<(), DrawingA
         let mut labelled = curve.label.is_empty();
         for seg in segments {
             let pts: Vec<(f64, f64)> = seg.iter().flatten().copied().collect();
+            // A line through one point draws nothing: a lone point (a one-point branch) is a
+            // marker, so that it is seen.
+            let lone = pts.len() == 1;
             let anno = match curve.stroke {
+                Stroke::Solid | Stroke::Dashed if lone => {
+                    chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 4, col.filled())))?
+                }
                 Stroke::Solid => chart.draw_series(LineSeries::new(pts, col.stroke_width(2)))?,
                 Stroke::Dashed => chart.draw_series(DashedLineSeries::new(pts, 8, 5, col.stroke_width(2)))?,
                 Stroke::Filled => chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 5, col.filled())))?,
@@ -179,8 +205,16 @@ fn draw(root: &Area<'_>, c: &Chart<'_>, curves: &[Curve]) -> Result<(), DrawingA
                     Stroke::Filled => {
                         anno.legend(move |(x, y)| Circle::new((x + 11, y), 4, col.filled()));
                     }
-                    Stroke::Solid | Stroke::Dashed => {
+                    Stroke::Solid => {
                         anno.legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 22, y)], col.stroke_width(2)));
+                    }
+                    // the legend sample repeats the curve's dash (8 on, 5 off)
+                    Stroke::Dashed => {
+                        anno.legend(move |(x, y)| {
+                            EmptyElement::at((x, y))
+                                + PathElement::new(vec![(0, 0), (8, 0)], col.stroke_width(2))
+                                + PathElement::new(vec![(13, 0), (21, 0)], col.stroke_width(2))
+                        });
                     }
                 }
             }

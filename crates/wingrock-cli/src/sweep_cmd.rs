@@ -7,7 +7,7 @@
 //! `results.json` and the SVG plots are written into DIR. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
-use crate::output::{PredictRecord, Report, fmt_opt, table};
+use crate::output::{PredictRecord, Report, fmt_opt, footnote, footnotes, table};
 use crate::plots::{Chart, Curve, Stroke, chart};
 use serde::Serialize;
 use std::io::IsTerminal;
@@ -17,22 +17,41 @@ use wingrock_case::{Experiment, SweepCase};
 use wingrock_solver::{Criticality, Dof, OuterOutcome, method_label};
 use wingrock_sweep::{AlphaPoint, CycleDetail, Progress, Series, Silent, SweepResult, run};
 
-/// The converged average-condition derivatives of one point (per rad, body axes).
+/// The average-condition derivatives of one point (per rad, body axes): at the converged
+/// iteration, or, for a point without a cycle, at the outer iteration where it failed (so that
+/// the row shows which derivative failed; null where that iteration did not get so far).
 #[derive(Debug, Clone, Serialize)]
 #[allow(non_snake_case)]
 pub struct DerivativeRecord {
-    /// β_ave of the converged iteration, deg.
+    /// Whether these are the converged iteration's (false: the failing iteration's).
+    pub converged: bool,
+    /// β_ave of that iteration, deg.
     pub beta_ave_deg: f64,
-    /// p̄_ave of the converged iteration.
-    pub pbar_ave: f64,
+    /// p̄_ave of that iteration (null if it stopped at Ω² ≤ 0, before p̄_ave).
+    pub pbar_ave: Option<f64>,
     /// C_lβ (secant at β_ave).
     pub Cl_beta: f64,
     /// C_lp0.
-    pub Cl_p0: f64,
+    pub Cl_p0: Option<f64>,
     /// C_lpβ.
-    pub Cl_pbeta: f64,
+    pub Cl_pbeta: Option<f64>,
     /// C_lpp.
-    pub Cl_pp: f64,
+    pub Cl_pp: Option<f64>,
+}
+
+impl DerivativeRecord {
+    fn at_step(step: &wingrock_solver::OuterStep, converged: bool) -> Self {
+        let d = step.derivatives.as_ref();
+        Self {
+            converged,
+            beta_ave_deg: step.beta_ave.to_degrees(),
+            pbar_ave: d.map(|_| step.pbar_ave),
+            Cl_beta: step.cl_beta,
+            Cl_p0: d.map(|d| d.cl_p0),
+            Cl_pbeta: d.map(|d| d.cl_pbeta),
+            Cl_pp: d.map(|d| d.cl_pp),
+        }
+    }
 }
 
 /// The zero-amplitude derivatives of one point (null where the point failed).
@@ -111,18 +130,23 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
                     origin_stable,
                 ),
                 Some(DerivativeRecord {
+                    converged: true,
                     beta_ave_deg: beta_ave.to_degrees(),
-                    pbar_ave: *pbar_ave,
+                    pbar_ave: Some(*pbar_ave),
                     Cl_beta: d.cl_beta,
-                    Cl_p0: d.cl_p0,
-                    Cl_pbeta: d.cl_pbeta,
-                    Cl_pp: d.cl_pp,
+                    Cl_p0: Some(d.cl_p0),
+                    Cl_pbeta: Some(d.cl_pbeta),
+                    Cl_pp: Some(d.cl_pp),
                 }),
             )
         }
         other => {
+            let last = iteration.history.last();
             let reason = match other {
-                OuterOutcome::NoLimitCycle { reason, iteration } => format!("{reason} (outer iteration {iteration})"),
+                OuterOutcome::NoLimitCycle { reason, iteration } => match last {
+                    Some(step) => no_cycle_words(reason, *iteration, step, p.linear.as_ref().map(|l| l.cl_beta)),
+                    None => format!("{reason} (outer iteration {iteration})"),
+                },
                 OuterOutcome::NotConverged { iterations, residual } => format!(
                     "outer iteration not converged after {iterations} iterations (last |delta beta_ave| = {residual:.3e} rad)"
                 ),
@@ -136,7 +160,7 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
                     reason,
                     origin_stable,
                 ),
-                None,
+                last.map(|step| DerivativeRecord::at_step(step, false)),
             )
         }
     };
@@ -148,6 +172,62 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
         speed: r.flights[p.flight].speed,
         derivatives,
         linear,
+    }
+}
+
+/// A no-cycle reason in words: the failed condition, then which derivative at which condition
+/// made it fail (the outer iteration, its β_ave and amplitude, the secant C_lβ there and, for a
+/// stiffness that is restoring at β = 0 but not at β_ave, the linear value beside it).
+fn no_cycle_words(
+    reason: &wingrock_solver::NoLimitCycleReason,
+    iteration: usize,
+    step: &wingrock_solver::OuterStep,
+    linear_cl_beta: Option<f64>,
+) -> String {
+    use wingrock_solver::NoLimitCycleReason as R;
+    let at = format!(
+        "at outer iteration {iteration} (beta_ave = {:.3} deg, amplitude A = {:.3} deg)",
+        step.beta_ave.to_degrees(),
+        (2.0 * step.phi_ave).to_degrees()
+    );
+    match reason {
+        R::OmegaSquaredNotPositive { .. } if step.cl_beta >= 0.0 => {
+            let linear = match linear_cl_beta {
+                Some(l) if l < 0.0 => format!(
+                    "; the linear Cl_beta at beta = 0 ({l:.5} per rad) is restoring, so the stiffness is lost between beta = 0 and beta_ave"
+                ),
+                _ => String::new(),
+            };
+            format!(
+                "no restoring rolling moment {at}: the secant Cl_beta at beta_ave is {:+.5} per rad (>= 0), so Omega^2 <= 0{linear}",
+                step.cl_beta
+            )
+        }
+        R::AmplitudeNotPositive { .. } => match step.derivatives.as_ref() {
+            Some(d) => format!(
+                "{reason} {at}: Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad (Eq. 9 needs Cl_p0 > 0 against nonlinear damping of the other sign)",
+                d.cl_p0, d.cl_pbeta, d.cl_pp
+            ),
+            None => format!("{reason} {at}"),
+        },
+        R::NoAdmissibleRoot { detail, .. } if detail.contains("exceeds") && step.derivatives.is_some() => {
+            let d = step
+                .derivatives
+                .as_ref()
+                .map_or([0.0; 3], |d| [d.cl_p0, d.cl_pbeta, d.cl_pp]);
+            // C_lp0 > 0 destabilises (the paper's sign): with it the far root is a weakly limited
+            // cycle; without it the trim is damped and the far root is an unstable threshold.
+            let meaning = if d[0] > 0.0 {
+                "the trim is undamped (Cl_p0 > 0) and the nonlinear damping (Cl_pbeta, Cl_pp) is too weak to limit the motion within 90 deg"
+            } else {
+                "the trim is damped (Cl_p0 <= 0), so small motions decay; the cycle found, an unstable threshold, lies beyond 90 deg"
+            };
+            format!(
+                "{reason} {at}, from Cl_beta = {:+.5}, Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad: {meaning}",
+                step.cl_beta, d[0], d[1], d[2]
+            )
+        }
+        _ => format!("{reason} {at}"),
     }
 }
 
@@ -309,11 +389,11 @@ fn csv_text(records: &[SweepRecord]) -> Result<String, String> {
             r.iterations.to_string(),
             flag(p.origin_stable),
             num(d.map(|d| d.beta_ave_deg)),
-            num(d.map(|d| d.pbar_ave)),
+            num(d.and_then(|d| d.pbar_ave)),
             num(d.map(|d| d.Cl_beta)),
-            num(d.map(|d| d.Cl_p0)),
-            num(d.map(|d| d.Cl_pbeta)),
-            num(d.map(|d| d.Cl_pp)),
+            num(d.and_then(|d| d.Cl_p0)),
+            num(d.and_then(|d| d.Cl_pbeta)),
+            num(d.and_then(|d| d.Cl_pp)),
             num(r.linear.Cl_beta),
             num(r.linear.Cl_p),
             p.reason.clone().unwrap_or_default(),
@@ -347,6 +427,7 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
         header.splice(0..0, ["configuration", "flight"]);
     }
     header.extend(["A deg", "P s", "stable", "iter", "note"]);
+    let mut notes = Vec::new();
     let rows: Vec<Vec<String>> = records
         .iter()
         .map(|rec| {
@@ -364,16 +445,18 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
                     .map_or("-".into(), |s| if s { "yes".into() } else { "no".into() }),
             );
             row.push(rec.iterations.to_string());
-            row.push(match (&p.reason, p.stable) {
+            let note = match (&p.reason, p.stable) {
                 (Some(reason), _) if p.status == "error" => format!("error: {reason}"),
                 (Some(reason), _) => reason.clone(),
                 (None, Some(true)) => "stable limit cycle (wing rock)".into(),
                 (None, _) => "unstable cycle (a threshold)".into(),
-            });
+            };
+            row.push(footnote(&mut notes, note));
             row
         })
         .collect();
     out.push_str(&table(&header, &rows));
+    out.push_str(&footnotes(&notes));
     out.push('\n');
     out.push_str("summary\n");
     let rows: Vec<Vec<String>> = r
@@ -598,6 +681,9 @@ fn series_label(r: &SweepResult, s: &Series) -> String {
     }
 }
 
+/// The note of an A(α) or P(α) frame without a point.
+const NO_CYCLE: &str = "no stable limit cycle at any swept alpha (the reasons are in results.csv)";
+
 /// The SVG files: (file name, document).
 fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<Vec<(String, String)>, String> {
     let mut files = Vec::new();
@@ -634,6 +720,16 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         })
     };
 
+    // The plotted configurations and flights, not only the base case's name.
+    let subtitle = match (r.configurations.as_slice(), r.flights.as_slice()) {
+        ([c], [f]) => format!("{} ({}, {})", c.name, f.name, c.aero),
+        (cs, fs) => format!(
+            "{}: {} configuration(s), {} flight condition(s), one curve each (legend)",
+            case.name,
+            cs.len(),
+            fs.len()
+        ),
+    };
     let mut curves = per_series(&|rec| stable_only(rec, rec.predict.amplitude_deg));
     if let Some(c) = experiment.and_then(|e| measured(e, &e.amplitude_deg)) {
         curves.push(c);
@@ -647,8 +743,9 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                 y_label: "roll amplitude A, deg",
                 y_zero: true,
                 x_zero: false,
-                subtitle: &case.name,
+                subtitle: &subtitle,
                 headroom: 0.15,
+                empty_note: NO_CYCLE,
             },
             &curves,
         )?,
@@ -666,8 +763,9 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                 y_label: "period P, s",
                 y_zero: true,
                 x_zero: false,
-                subtitle: &case.name,
+                subtitle: &subtitle,
                 headroom: 0.15,
+                empty_note: NO_CYCLE,
             },
             &curves,
         )?,
@@ -693,18 +791,13 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         let curves = vec![
             curve(
                 "Cl_beta at beta_ave",
-                &|r| r.derivatives.as_ref().map(|d| d.Cl_beta),
+                &|r| converged(r).map(|d| d.Cl_beta),
                 Stroke::Solid,
                 0,
             ),
-            curve("Cl_p0", &|r| r.derivatives.as_ref().map(|d| d.Cl_p0), Stroke::Solid, 1),
-            curve(
-                "Cl_pbeta",
-                &|r| r.derivatives.as_ref().map(|d| d.Cl_pbeta),
-                Stroke::Solid,
-                2,
-            ),
-            curve("Cl_pp", &|r| r.derivatives.as_ref().map(|d| d.Cl_pp), Stroke::Solid, 3),
+            curve("Cl_p0", &|r| converged(r).and_then(|d| d.Cl_p0), Stroke::Solid, 1),
+            curve("Cl_pbeta", &|r| converged(r).and_then(|d| d.Cl_pbeta), Stroke::Solid, 2),
+            curve("Cl_pp", &|r| converged(r).and_then(|d| d.Cl_pp), Stroke::Solid, 3),
             curve("Cl_beta at beta = 0", &|r| r.linear.Cl_beta, Stroke::Dashed, 0),
             curve(
                 "Cl_p at zero rate (onset indicator)",
@@ -729,6 +822,7 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                     x_zero: false,
                     subtitle: &format!("{} ({}, {})", conf.name, r.flights[0].name, conf.aero),
                     headroom: 0.45,
+                    empty_note: "",
                 },
                 &curves,
             )?,
@@ -738,6 +832,11 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         files.extend(detail_plots(case, r, d)?);
     }
     Ok(files)
+}
+
+/// The derivatives of a converged point (the solid curves are at the converged condition).
+fn converged(r: &SweepRecord) -> Option<&DerivativeRecord> {
+    r.derivatives.as_ref().filter(|d| d.converged)
 }
 
 /// Sort by x and keep the gaps (a `None` stays between its neighbours in input order; the sweep's
@@ -821,6 +920,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: true,
                 subtitle: &who,
                 headroom: 0.3,
+                empty_note: "",
             },
             &curves,
         )?,
@@ -861,6 +961,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: false,
                 subtitle: &who,
                 headroom: 0.15,
+                empty_note: "",
             },
             &curves,
         )?,
@@ -911,6 +1012,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: true,
                 subtitle: &who,
                 headroom: 0.3,
+                empty_note: "",
             },
             &curves,
         )?,

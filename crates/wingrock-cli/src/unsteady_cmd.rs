@@ -245,6 +245,7 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
             x_zero: true,
             subtitle: &sub,
             headroom: 0.15,
+            empty_note: "",
         },
         &[
             Curve::new(
@@ -275,6 +276,7 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
             x_zero: true,
             subtitle: &sub,
             headroom: 0.1,
+            empty_note: "",
         },
         &[Curve::new(
             "C_l",
@@ -324,6 +326,7 @@ fn write_outputs(dir: &Path, s: &Setup, out: &RunOutcome) -> Result<(), String> 
                 x_zero: false,
                 subtitle: &sub,
                 headroom: 0.1,
+                empty_note: "",
             },
             &curves,
         )?;

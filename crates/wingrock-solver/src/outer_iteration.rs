@@ -129,6 +129,9 @@ pub struct OuterStep {
     pub omega_ave: f64,
     /// $\bar p_{ave} = \Omega A_k b/(4V)$; 0 if the step stopped at Ω² ≤ 0.
     pub pbar_ave: f64,
+    /// The secant $C_{l_\beta}$ at $\beta_{ave}$, per rad: evaluated at every step, so that a
+    /// step that stops at Ω² ≤ 0 still says which derivative, at which sideslip, failed.
+    pub cl_beta: f64,
     /// The derivatives at the average conditions; `None` if the step stopped at Ω² ≤ 0.
     pub derivatives: Option<AverageDerivatives>,
     /// The new cycle's amplitude $A_{k+1}$, rad, if there was one.
@@ -259,6 +262,7 @@ pub fn outer_iteration<M: AerodynamicModel + ?Sized>(
             phi_ave,
             omega_ave: 0.0,
             pbar_ave: 0.0,
+            cl_beta: sample.cl_beta(),
             derivatives: None,
             amplitude: None,
             omega: None,
