@@ -1,6 +1,8 @@
 //! The subcommands: read a case, call the library crates, format the result.
 
-use crate::output::{CycleRecord, PredictRecord, RatioRecord, Report, SimulateRecord, fmt_opt, num, table};
+use crate::output::{
+    CycleRecord, PredictRecord, RatioRecord, Report, SimulateRecord, fmt_opt, footnote, footnotes, num, table,
+};
 use std::path::Path;
 use std::time::Duration;
 use wingrock_case::{RollCase, check_alpha};
@@ -236,6 +238,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
         return Ok(report);
     }
     let mut rows = Vec::new();
+    let mut notes = Vec::new();
     for r in &records {
         if r.roots.is_empty() {
             rows.push(vec![
@@ -262,7 +265,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
                 format!("{:.4}", c.omega_rad_s),
                 format!("{:.4}", c.period_s),
                 if c.stable { "yes".into() } else { "no".into() },
-                note,
+                footnote(&mut notes, note),
             ]);
         }
     }
@@ -275,6 +278,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
         &["alpha deg", "A deg", "Omega rad/s", "P s", "stable", "note"],
         &rows,
     ));
+    out.push_str(&footnotes(&notes));
     for r in &records {
         if let (Some(reason), "error") = (&r.reason, r.status) {
             out.push_str(&format!("alpha = {} deg, error: {reason}\n", r.alpha_deg));
@@ -486,6 +490,7 @@ pub fn simulate(
             .map_err(|e| e.to_string())?;
         return Ok(report);
     }
+    let mut notes = Vec::new();
     let rows: Vec<Vec<String>> = records
         .iter()
         .map(|r| {
@@ -497,9 +502,12 @@ pub fn simulate(
                 fmt_opt(r.period_s, 4),
                 r.cycles.map_or("-".into(), |c| c.to_string()),
                 match (&r.beta_over_phi, &r.psi_over_phi) {
-                    (Some(b), Some(p)) => format!(
-                        "beta/phi = {:.3} at {:.1} deg, psi/phi = {:.3} at {:.1} deg",
-                        b.magnitude, b.phase_deg, p.magnitude, p.phase_deg
+                    (Some(b), Some(p)) => footnote(
+                        &mut notes,
+                        format!(
+                            "beta/phi = {:.3} at {:.1} deg, psi/phi = {:.3} at {:.1} deg",
+                            b.magnitude, b.phase_deg, p.magnitude, p.phase_deg
+                        ),
                     ),
                     _ => String::new(),
                 },
@@ -519,6 +527,7 @@ pub fn simulate(
         &["alpha deg", "status", "A_peak deg", "A1 deg", "P s", "cycles", "modes"],
         &rows,
     ));
+    out.push_str(&footnotes(&notes));
     for r in &records {
         if let Some(n) = &r.note {
             out.push_str(&format!("note (alpha = {} deg): {n}\n", r.alpha_deg));

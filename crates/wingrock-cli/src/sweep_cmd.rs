@@ -143,10 +143,9 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
         other => {
             let last = iteration.history.last();
             let reason = match other {
-                OuterOutcome::NoLimitCycle { reason, iteration } => match last {
-                    Some(step) => no_cycle_words(reason, *iteration, step, p.linear.as_ref().map(|l| l.cl_beta)),
-                    None => format!("{reason} (outer iteration {iteration})"),
-                },
+                OuterOutcome::NoLimitCycle { reason, iteration: k } => iteration
+                    .no_cycle_explanation(p.linear.as_ref().map(|l| l.cl_beta))
+                    .unwrap_or_else(|| format!("{reason} (outer iteration {k})")),
                 OuterOutcome::NotConverged { iterations, residual } => format!(
                     "outer iteration not converged after {iterations} iterations (last |delta beta_ave| = {residual:.3e} rad)"
                 ),
@@ -172,62 +171,6 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
         speed: r.flights[p.flight].speed,
         derivatives,
         linear,
-    }
-}
-
-/// A no-cycle reason in words: the failed condition, then which derivative at which condition
-/// made it fail (the outer iteration, its β_ave and amplitude, the secant C_lβ there and, for a
-/// stiffness that is restoring at β = 0 but not at β_ave, the linear value beside it).
-fn no_cycle_words(
-    reason: &wingrock_solver::NoLimitCycleReason,
-    iteration: usize,
-    step: &wingrock_solver::OuterStep,
-    linear_cl_beta: Option<f64>,
-) -> String {
-    use wingrock_solver::NoLimitCycleReason as R;
-    let at = format!(
-        "at outer iteration {iteration} (beta_ave = {:.3} deg, amplitude A = {:.3} deg)",
-        step.beta_ave.to_degrees(),
-        (2.0 * step.phi_ave).to_degrees()
-    );
-    match reason {
-        R::OmegaSquaredNotPositive { .. } if step.cl_beta >= 0.0 => {
-            let linear = match linear_cl_beta {
-                Some(l) if l < 0.0 => format!(
-                    "; the linear Cl_beta at beta = 0 ({l:.5} per rad) is restoring, so the stiffness is lost between beta = 0 and beta_ave"
-                ),
-                _ => String::new(),
-            };
-            format!(
-                "no restoring rolling moment {at}: the secant Cl_beta at beta_ave is {:+.5} per rad (>= 0), so Omega^2 <= 0{linear}",
-                step.cl_beta
-            )
-        }
-        R::AmplitudeNotPositive { .. } => match step.derivatives.as_ref() {
-            Some(d) => format!(
-                "{reason} {at}: Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad (Eq. 9 needs Cl_p0 > 0 against nonlinear damping of the other sign)",
-                d.cl_p0, d.cl_pbeta, d.cl_pp
-            ),
-            None => format!("{reason} {at}"),
-        },
-        R::NoAdmissibleRoot { detail, .. } if detail.contains("exceeds") && step.derivatives.is_some() => {
-            let d = step
-                .derivatives
-                .as_ref()
-                .map_or([0.0; 3], |d| [d.cl_p0, d.cl_pbeta, d.cl_pp]);
-            // C_lp0 > 0 destabilises (the paper's sign): with it the far root is a weakly limited
-            // cycle; without it the trim is damped and the far root is an unstable threshold.
-            let meaning = if d[0] > 0.0 {
-                "the trim is undamped (Cl_p0 > 0) and the nonlinear damping (Cl_pbeta, Cl_pp) is too weak to limit the motion within 90 deg"
-            } else {
-                "the trim is damped (Cl_p0 <= 0), so small motions decay; the cycle found, an unstable threshold, lies beyond 90 deg"
-            };
-            format!(
-                "{reason} {at}, from Cl_beta = {:+.5}, Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad: {meaning}",
-                step.cl_beta, d[0], d[1], d[2]
-            )
-        }
-        _ => format!("{reason} {at}"),
     }
 }
 

@@ -4,6 +4,7 @@ mod aero;
 mod bad_input;
 mod derivatives;
 mod help;
+mod new_user;
 mod predict;
 mod reliability;
 mod simulate;

@@ -207,6 +207,76 @@ impl OuterIteration {
     pub fn iterations(&self) -> usize {
         self.history.len()
     }
+
+    /// Why there is no limit cycle, in words: the failed condition, then which derivative at
+    /// which condition made it fail (the outer iteration, its β_ave and amplitude, the secant
+    /// C_lβ there, and the damping derivatives when the cycle lies beyond 90°). `linear_cl_beta`
+    /// is C_lβ at β = 0 (per rad), when known: a stiffness restoring there but not at β_ave is
+    /// said to be lost in between. `None` unless the outcome is [`OuterOutcome::NoLimitCycle`].
+    pub fn no_cycle_explanation(&self, linear_cl_beta: Option<f64>) -> Option<String> {
+        match (&self.outcome, self.history.last()) {
+            (OuterOutcome::NoLimitCycle { reason, iteration }, Some(step)) => {
+                Some(no_cycle_words(reason, *iteration, step, linear_cl_beta))
+            }
+            _ => None,
+        }
+    }
+}
+
+/// A no-cycle reason in words: the failed condition, then which derivative at which condition
+/// made it fail (the outer iteration, its β_ave and amplitude, the secant C_lβ there and, for a
+/// stiffness that is restoring at β = 0 but not at β_ave, the linear value beside it).
+fn no_cycle_words(
+    reason: &NoLimitCycleReason,
+    iteration: usize,
+    step: &OuterStep,
+    linear_cl_beta: Option<f64>,
+) -> String {
+    use NoLimitCycleReason as R;
+    let at = format!(
+        "at outer iteration {iteration} (beta_ave = {:.3} deg, amplitude A = {:.3} deg)",
+        step.beta_ave.to_degrees(),
+        (2.0 * step.phi_ave).to_degrees()
+    );
+    match reason {
+        R::OmegaSquaredNotPositive { .. } if step.cl_beta >= 0.0 => {
+            let linear = match linear_cl_beta {
+                Some(l) if l < 0.0 => format!(
+                    "; the linear Cl_beta at beta = 0 ({l:.5} per rad) is restoring, so the stiffness is lost between beta = 0 and beta_ave"
+                ),
+                _ => String::new(),
+            };
+            format!(
+                "no restoring rolling moment {at}: the secant Cl_beta at beta_ave is {:+.5} per rad (>= 0), so Omega^2 <= 0{linear}",
+                step.cl_beta
+            )
+        }
+        R::AmplitudeNotPositive { .. } => match step.derivatives.as_ref() {
+            Some(d) => format!(
+                "{reason} {at}: Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad (Eq. 9 needs Cl_p0 > 0 against nonlinear damping of the other sign)",
+                d.cl_p0, d.cl_pbeta, d.cl_pp
+            ),
+            None => format!("{reason} {at}"),
+        },
+        R::NoAdmissibleRoot { detail, .. } if detail.contains("exceeds") && step.derivatives.is_some() => {
+            let d = step
+                .derivatives
+                .as_ref()
+                .map_or([0.0; 3], |d| [d.cl_p0, d.cl_pbeta, d.cl_pp]);
+            // C_lp0 > 0 destabilises (the paper's sign): with it the far root is a weakly limited
+            // cycle; without it the trim is damped and the far root is an unstable threshold.
+            let meaning = if d[0] > 0.0 {
+                "the trim is undamped (Cl_p0 > 0) and the nonlinear damping (Cl_pbeta, Cl_pp) is too weak to limit the motion within 90 deg"
+            } else {
+                "the trim is damped (Cl_p0 <= 0), so small motions decay; the cycle found, an unstable threshold, lies beyond 90 deg"
+            };
+            format!(
+                "{reason} {at}, from Cl_beta = {:+.5}, Cl_p0 = {:+.5}, Cl_pbeta = {:+.5}, Cl_pp = {:+.5} per rad: {meaning}",
+                step.cl_beta, d[0], d[1], d[2]
+            )
+        }
+        _ => format!("{reason} {at}"),
+    }
 }
 
 /// Run the outer iteration (docs/theory.md §3) for the model at `flight.alpha_s`.

@@ -292,6 +292,16 @@ fn no_limit_cycle_is_reported_at_the_iteration_it_happens() {
         }
     ));
     assert!(r.history[0].derivatives.is_none());
+    // The step keeps the secant Cl_beta it failed on (constant data: the secant is the value,
+    // up to the rounding of a difference quotient over beta_ave = 10 deg), and the explanation
+    // names it with the iteration and the sideslip.
+    assert!((r.history[0].cl_beta - 0.1).abs() < 1e-12, "{}", r.history[0].cl_beta);
+    let words = r.no_cycle_explanation(None).unwrap();
+    assert!(
+        words.contains("Cl_beta at beta_ave is +0.10000") && words.contains("outer iteration 1"),
+        "{words}"
+    );
+    assert!(words.contains("beta_ave = 10.000 deg"), "{words}");
 }
 
 #[test]
