@@ -186,6 +186,13 @@ impl PredictCase {
             .units
             .ok_or_else(|| CaseError::missing("units", "\"US\" or \"SI\""))?;
         let model = model_choice(doc.model.as_ref())?;
+        // first, so that a planform case learns where its derivatives come from
+        let d = doc.derivatives.as_ref().ok_or_else(|| {
+            CaseError::missing_table(
+                "derivatives",
+                "the derivatives per rad (a [geometry] case gets them from the vortex lattice in `wingrock sweep`)",
+            )
+        })?;
         let reference = doc
             .reference
             .as_ref()
@@ -211,12 +218,6 @@ impl PredictCase {
             Some(g) => g,
             None => standard_gravity(units),
         };
-        let d = doc.derivatives.as_ref().ok_or_else(|| {
-            CaseError::missing_table(
-                "derivatives",
-                "the derivatives per rad (a [geometry] case gets them from the vortex lattice in `wingrock sweep`)",
-            )
-        })?;
         let derivatives = crate::derivatives::constants(d, model.dof)?;
 
         let mut notes = unused_sections(

@@ -92,6 +92,13 @@ impl SweepCase {
     }
 
     fn from_document(raw: &CaseDocument, doc: &toml::Table, default_name: &str) -> Result<Self, CaseError> {
+        if raw.polynomial.is_some() && raw.geometry.is_none() && raw.derivatives.is_none() {
+            return Err(CaseError::not_used(
+                "[polynomial]",
+                "by `wingrock sweep`",
+                "[geometry] or [derivatives] (a polynomial model holds at the one alpha it was fitted at: run `wingrock predict` or `wingrock simulate`)",
+            ));
+        }
         let units = raw
             .units
             .ok_or_else(|| CaseError::missing("units", "\"US\" or \"SI\""))?;

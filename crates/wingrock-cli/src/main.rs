@@ -142,7 +142,8 @@ enum Command {
     /// Run the unsteady vortex lattice with leading-edge separation: an impulsive start, a
     /// forced roll, or the wing free to roll on its sting (keys in docs/unsteady.md).
     Unsteady {
-        /// The case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady].
+        // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
+        #[arg(help = "The case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady]")]
         case: PathBuf,
         /// The motion; overrides `unsteady.motion`.
         #[arg(long, value_parser = ["impulsive", "forced-roll", "free-roll"])]

@@ -140,3 +140,31 @@ fn sweep_tables_fit_a_terminal() {
     }
     assert!(text.contains("[1] "), "{text}");
 }
+
+/// One schema for every command: a section a command cannot use is named on stderr and the run
+/// goes on; a case of the wrong kind says which command reads it.
+#[test]
+fn every_command_names_what_it_does_not_use() {
+    let with_sweep = temp_case(
+        "predict-with-sweep",
+        &format!("{CONTRACT_CASE}\n[sweep]\nspeeds = [40.0, 50.0]\n"),
+    );
+    let out = run(&["predict", with_sweep.to_str().unwrap()]);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("note: [sweep] is not used by `wingrock predict`"), "{err}");
+    let planform = fixture("delta80_sweep.toml");
+    let out = run(&["predict", planform.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("[derivatives]") && err.contains("wingrock sweep"),
+        "{err}"
+    );
+    let polynomial = fixture("nayfeh1989_delta80_alpha25.toml");
+    let out = run(&["sweep", polynomial.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        !out.status.success() && err.contains("[polynomial]") && err.contains("wingrock predict"),
+        "{err}"
+    );
+}
