@@ -432,19 +432,26 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
             ]
         })
         .collect();
-    out.push_str(&table(
-        &[
-            "configuration",
-            "flight",
-            "onset alpha deg",
-            "max A deg",
-            "at alpha deg",
-            "P s",
-            "wing rock alpha deg",
-            "cycle/none/unconv.",
-        ],
-        &rows,
-    ));
+    let header = [
+        "configuration",
+        "flight",
+        "onset alpha deg",
+        "max A deg",
+        "at alpha deg",
+        "P s",
+        "wing rock alpha deg",
+        "cycle/none/unconv.",
+    ];
+    match rows.as_slice() {
+        // One series: its names are in the title line already, and a table row with them
+        // would be wider than a terminal; one line per quantity instead.
+        [row] => {
+            for (h, v) in header.iter().zip(row).skip(2) {
+                out.push_str(&format!("  {h:<20} {v}\n"));
+            }
+        }
+        _ => out.push_str(&table(&header, &rows)),
+    }
     for s in &r.series {
         if s.counts.failed > 0 {
             out.push_str(&format!(

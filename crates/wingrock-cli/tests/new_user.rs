@@ -139,6 +139,18 @@ fn sweep_tables_fit_a_terminal() {
         assert!(line.chars().count() <= 80, "{line}");
     }
     assert!(text.contains("[1] "), "{text}");
+    // a one-series summary is one line per quantity, not a table row with the names
+    // (the notes after it are free text, like the numbered notes)
+    let summary: Vec<&str> = text
+        .lines()
+        .skip_while(|l| *l != "summary")
+        .skip(1)
+        .take_while(|l| l.starts_with("  "))
+        .collect();
+    assert!(summary.len() >= 6, "{text}");
+    for line in summary {
+        assert!(line.chars().count() <= 80, "{line}");
+    }
 }
 
 /// One schema for every command: a section a command cannot use is named on stderr and the run

@@ -32,7 +32,14 @@ pub fn temp_case(tag: &str, text: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("wingrock-cli-tests-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("temp dir");
     let path = dir.join(format!("{tag}.toml"));
-    std::fs::write(&path, text).expect("write temp case");
+    // Tests run in parallel and some share a tag: write beside and rename, so that a reader
+    // sees the old file or the new one, never a truncated one (a rename is atomic on one
+    // file system).
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let k = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let partial = dir.join(format!("{tag}.toml.{k}.partial"));
+    std::fs::write(&partial, text).expect("write temp case");
+    std::fs::rename(&partial, &path).expect("rename temp case");
     path
 }
 
