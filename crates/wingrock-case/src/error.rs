@@ -78,6 +78,13 @@ pub enum CaseError {
         /// What would be admissible.
         expected: &'static str,
     },
+    /// The `[uncertainty]` table is inconsistent (docs/uncertainty.md).
+    #[error("{0}")]
+    Uncertainty(#[source] wingrock_sweep::SweepError),
+    /// `geometry.avl`: the AVL file could not be read or mapped, or other geometry keys were
+    /// given beside it (one line, naming the file or the key).
+    #[error("{0}")]
+    Avl(String),
     /// The planform or fin is not a valid geometry (self-intersecting, zero chord, ...).
     #[error("geometry: {0}")]
     Geometry(#[source] wingrock_aero::AeroError),

@@ -5,6 +5,8 @@
 use crate::error::CaseError;
 use crate::schema::{GeometryTable, LatticeTable};
 use crate::values::{angle_deg, need};
+use std::cell::RefCell;
+use std::rc::Rc;
 use wingrock_aero::{
     Fin, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, Spacing, Wake, Wing,
     geometry::le_sweep_from_quarter_chord,
@@ -205,6 +207,11 @@ pub(crate) fn build_geometry(
     reference_area: Option<f64>,
     reference_span: Option<f64>,
 ) -> Result<Geometry, CaseError> {
+    if g.avl.is_some() {
+        return Err(CaseError::Avl(
+            "key geometry.avl is not supported by this command: expected a planform".into(),
+        ));
+    }
     let w = wing(g)?;
     let fin = match &g.fin {
         None => None,
@@ -251,6 +258,97 @@ pub(crate) fn build_geometry(
     Geometry::new(w, fin, moment, overrides).map_err(CaseError::Geometry)
 }
 
+impl GeometryTable {
+    /// The other keys given beside `avl`.
+    pub(crate) fn keys_beside_avl(&self) -> Vec<&'static str> {
+        let given = [
+            ("planform", self.planform.is_some()),
+            ("root_chord", self.root_chord.is_some()),
+            ("sweep_deg", self.sweep_deg.is_some()),
+            ("span", self.span.is_some()),
+            ("aspect_ratio", self.aspect_ratio.is_some()),
+            ("taper", self.taper.is_some()),
+            ("te_sweep_deg", self.te_sweep_deg.is_some()),
+            ("quarter_chord_sweep_deg", self.quarter_chord_sweep_deg.is_some()),
+            ("inner_sweep_deg", self.inner_sweep_deg.is_some()),
+            ("outer_sweep_deg", self.outer_sweep_deg.is_some()),
+            ("break_span", self.break_span.is_some()),
+            ("leading_edge", self.leading_edge.is_some()),
+            ("trailing_edge", self.trailing_edge.is_some()),
+            ("incidence_deg", self.incidence_deg.is_some()),
+            ("moment_ref_x", self.moment_ref_x.is_some()),
+            ("moment_ref_z", self.moment_ref_z.is_some()),
+            ("ref_area", self.ref_area.is_some()),
+            ("ref_span", self.ref_span.is_some()),
+            ("ref_chord", self.ref_chord.is_some()),
+            ("fin", self.fin.is_some()),
+        ];
+        given.iter().filter(|(_, g)| *g).map(|(k, _)| *k).collect()
+    }
+}
+
+/// What `geometry.avl = "FILE"` resolves to: the file's geometry, lattice and wake.
+pub type AvlGeometry = (Geometry, LatticeSpec, Wake);
+
+/// Reads and maps the AVL file named by `geometry.avl` (the caller's: this crate reads no
+/// files). The error is one line naming the file.
+pub type AvlLoader = dyn Fn(&str) -> Result<AvlGeometry, String>;
+
+thread_local! {
+    // The views take text only; the caller that reads a case file installs the loader (relative
+    // to the case file's directory) around the parse instead of threading it through every view.
+    static AVL_LOADER: RefCell<Option<Rc<AvlLoader>>> = const { RefCell::new(None) };
+}
+
+/// Run `f` (a case parse) with `loader` resolving `geometry.avl`.
+pub fn with_avl_loader<T>(loader: Rc<AvlLoader>, f: impl FnOnce() -> T) -> T {
+    let old = AVL_LOADER.with(|l| l.replace(Some(loader)));
+    let out = f();
+    AVL_LOADER.with(|l| *l.borrow_mut() = old);
+    out
+}
+
+/// The geometry, lattice and wake of `[geometry]` and `[lattice]` (or of `geometry.avl`);
+/// `default` is the lattice when `[lattice]` is absent.
+pub(crate) fn geometry_and_lattice(
+    g: &GeometryTable,
+    lattice: Option<&LatticeTable>,
+    reference_area: Option<f64>,
+    reference_span: Option<f64>,
+    default: LatticeSpec,
+) -> Result<AvlGeometry, CaseError> {
+    if let Some(file) = &g.avl {
+        if let Some(k) = g.keys_beside_avl().first() {
+            return Err(CaseError::Avl(format!(
+                "key geometry.{k} given beside geometry.avl: expected the AVL file alone to define the geometry"
+            )));
+        }
+        if lattice.is_some() {
+            return Err(CaseError::Avl(
+                "table [lattice] given beside geometry.avl: expected the AVL file to define the lattice (Nchord Cspace Nspan Sspace)"
+                    .into(),
+            ));
+        }
+        if reference_area.or(reference_span).is_some() {
+            return Err(CaseError::Avl(
+                "[reference] area or span given beside geometry.avl: expected the AVL file's Sref, Bref".into(),
+            ));
+        }
+        let loader = AVL_LOADER.with(|l| l.borrow().clone()).ok_or_else(|| {
+            CaseError::Avl(format!(
+                "geometry.avl = \"{file}\": expected a case read from a file (the AVL file is relative to it)"
+            ))
+        })?;
+        return loader(file).map_err(CaseError::Avl);
+    }
+    let geometry = build_geometry(g, reference_area, reference_span)?;
+    let (spec, wake) = match lattice {
+        Some(l) => build_lattice(l)?,
+        None => (default, Wake::BodyX),
+    };
+    Ok((geometry, spec, wake))
+}
+
 /// The lattice and wake of `[lattice]`.
 pub(crate) fn build_lattice(l: &LatticeTable) -> Result<(LatticeSpec, Wake), CaseError> {
     let both = spacing("lattice.spacing", l.spacing.as_deref())?.unwrap_or(Spacing::Uniform);
@@ -263,6 +361,29 @@ pub(crate) fn build_lattice(l: &LatticeTable) -> Result<(LatticeSpec, Wake), Cas
     );
     spec.span_spacing = spacing("lattice.span_spacing", l.span_spacing.as_deref())?.unwrap_or(both);
     spec.chord_spacing = spacing("lattice.chord_spacing", l.chord_spacing.as_deref())?.unwrap_or(both);
+    for (key, value, name, target) in [
+        ("lattice.cspace", l.cspace, "chord_spacing", &mut spec.chord_spacing),
+        ("lattice.sspace", l.sspace, "span_spacing", &mut spec.span_spacing),
+    ] {
+        let Some(p) = value else { continue };
+        if l.spacing.is_some()
+            || (name == "chord_spacing" && l.chord_spacing.is_some())
+            || (name == "span_spacing" && l.span_spacing.is_some())
+        {
+            return Err(CaseError::conflict(
+                format!("{key} and lattice.{name} (or lattice.spacing) both"),
+                "one spacing",
+            ));
+        }
+        if !(p.is_finite() && p.abs() <= 3.0) {
+            return Err(CaseError::invalid_number(
+                key,
+                p,
+                "an AVL spacing parameter in [-3, 3] (0 equal, 1 cosine, 2 sine, -2 -sine)",
+            ));
+        }
+        *target = Spacing::Avl(p);
+    }
     spec.fin_n_span = count("lattice.fin_n_span", l.fin_n_span)?;
     spec.fin_n_chord = count("lattice.fin_n_chord", l.fin_n_chord)?;
     let wake = match l.wake_angle_deg {

@@ -35,11 +35,11 @@ pub mod vortex_lift;
 
 pub use common::{ModelChoice, Notes};
 pub use error::{CaseError, TomlError, num};
-pub use geometry::default_lattice;
+pub use geometry::{AvlGeometry, AvlLoader, default_lattice, with_avl_loader};
 pub use planform::PlanformCase;
 pub use predict::{PolynomialCase, PredictCase, RollCase};
 pub use schema::{CaseDocument, Units};
 pub use sweep::{AeroKind, Experiment, SweepCase};
-pub use unsteady::{UnsteadyCase, UnsteadyRun};
+pub use unsteady::{IdentifySource, UnsteadyCase, UnsteadyRun};
 pub use values::{MAX_ALPHA_POINTS, check_alpha, parse_alpha_list};
 pub use vortex_lift::AverageCondition;

@@ -4,11 +4,11 @@
 
 use crate::common::{Notes, unused_keys, unused_sections};
 use crate::error::CaseError;
-use crate::geometry::{build_geometry, build_lattice, default_lattice};
+use crate::geometry::{default_lattice, geometry_and_lattice};
 use crate::schema::CaseDocument;
 use crate::values::{angle_deg, choice, need};
 use crate::vortex_lift::{AverageCondition, average_condition, effects};
-use wingrock_aero::{Geometry, LatticeSpec, NonlinearOptions, SolverOptions, Wake};
+use wingrock_aero::{Geometry, LatticeSpec, NonlinearOptions, SolverOptions};
 
 /// A parsed planform case.
 #[derive(Debug, Clone)]
@@ -57,6 +57,15 @@ fn alpha_list(field: &str, v: &toml::Value) -> Result<Vec<f64>, CaseError> {
 }
 
 impl PlanformCase {
+    /// The nonlinear effects and the average condition of a case without `[vortex_lift]` (for
+    /// a planform that comes from elsewhere, e.g. `wingrock derivatives --avl FILE`).
+    pub fn defaults() -> (NonlinearOptions, AverageCondition) {
+        (
+            NonlinearOptions::default(),
+            average_condition(None).expect("the defaults are valid"),
+        )
+    }
+
     /// Parse case text; `alphas_deg` (deg, from the command line), when not empty, replace the
     /// file's `flight.alpha_deg`, which is then not needed. `command` names the command in
     /// the notes.
@@ -70,13 +79,9 @@ impl PlanformCase {
             .as_ref()
             .ok_or_else(|| CaseError::missing_table("geometry", format!("a planform for `wingrock {command}`")))?;
         let r = doc.reference.clone().unwrap_or_default();
-        let geometry = build_geometry(g, r.area, r.span)?;
         // without [lattice], the sweep's default, so that a sweep case gives the derivatives its
         // sweep used
-        let (spec, wake) = match &doc.lattice {
-            Some(l) => build_lattice(l)?,
-            None => (default_lattice(), Wake::BodyX),
-        };
+        let (geometry, spec, wake) = geometry_and_lattice(g, doc.lattice.as_ref(), r.area, r.span, default_lattice())?;
         let m = doc.model.clone().unwrap_or_default();
         let potential = !choice(
             "model.aero",

@@ -164,6 +164,8 @@ pub struct PredictCase {
     pub alphas_deg: Vec<f64>,
     /// Sections and keys of the file that these commands do not use.
     pub notes: Notes,
+    /// The `[uncertainty]` table (docs/uncertainty.md), checked (`predict` only).
+    pub uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
     /// Pitch attitude override, deg (None: θ = α).
     theta_deg: Option<f64>,
     speed: f64,
@@ -220,11 +222,14 @@ impl PredictCase {
         };
         let derivatives = crate::derivatives::constants(d, model.dof)?;
 
-        let mut notes = unused_sections(
-            doc,
-            &["[reference]", "[mass]", "[flight]", "[derivatives]", "[model]"],
-            command,
-        );
+        let mut used = vec!["[reference]", "[mass]", "[flight]", "[derivatives]", "[model]"];
+        if command == "predict" {
+            used.push("[uncertainty]");
+        }
+        let mut notes = unused_sections(doc, &used, command);
+        if let Some(u) = &doc.uncertainty {
+            wingrock_sweep::uncertainty::validate(u).map_err(CaseError::Uncertainty)?;
+        }
         let m = doc.model.clone().unwrap_or_default();
         notes.extend(unused_keys(
             &[
@@ -245,6 +250,7 @@ impl PredictCase {
             model,
             alphas_deg,
             notes,
+            uncertainty: doc.uncertainty.clone(),
             theta_deg,
             speed,
             density,

@@ -39,6 +39,9 @@ pub struct CaseDocument {
     pub(crate) sweep: Option<SweepTable>,
     pub(crate) experiment: Option<ExperimentTable>,
     pub(crate) unsteady: Option<UnsteadyTable>,
+    /// Per-derivative uncertainties of `predict` and `sweep` (docs/uncertainty.md); its keys
+    /// are checked by `wingrock_sweep::uncertainty`.
+    pub(crate) uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
 }
 
 impl CaseDocument {
@@ -63,6 +66,7 @@ impl CaseDocument {
             (self.sweep.is_some(), "[sweep]"),
             (self.experiment.is_some(), "[experiment]"),
             (self.unsteady.is_some(), "[unsteady]"),
+            (self.uncertainty.is_some(), "[uncertainty]"),
         ]
         .into_iter()
         .filter_map(|(present, name)| present.then_some(name))
@@ -139,6 +143,8 @@ pub(crate) struct ModelTable {
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub(crate) struct GeometryTable {
+    /// An AVL geometry file, relative to the case file (docs/avl.md); excludes every other key.
+    pub(crate) avl: Option<String>,
     pub(crate) planform: Option<String>,
     pub(crate) root_chord: Option<f64>,
     pub(crate) sweep_deg: Option<f64>,
@@ -183,6 +189,10 @@ pub(crate) struct LatticeTable {
     pub(crate) spacing: Option<String>,
     pub(crate) span_spacing: Option<String>,
     pub(crate) chord_spacing: Option<String>,
+    /// AVL's chordwise spacing parameter (docs/avl.md), instead of `chord_spacing`.
+    pub(crate) cspace: Option<f64>,
+    /// AVL's spanwise spacing parameter, instead of `span_spacing`.
+    pub(crate) sspace: Option<f64>,
     pub(crate) fin_n_span: Option<i64>,
     pub(crate) fin_n_chord: Option<i64>,
     pub(crate) wake_angle_deg: Option<f64>,
@@ -236,6 +246,8 @@ pub(crate) struct UnsteadyTable {
     pub(crate) core_fraction: Option<f64>,
     pub(crate) far_wake: Option<String>,
     pub(crate) kutta: Option<String>,
+    /// `"attached"` (default) or `"shed"`: the leading-edge sheets at the apex.
+    pub(crate) apex: Option<String>,
     pub(crate) leading_edge_separation: Option<bool>,
     pub(crate) free_wake: Option<bool>,
     pub(crate) max_node_speed: Option<f64>,

@@ -9,12 +9,12 @@
 
 use crate::common::{Notes, mass, model_choice, unused_keys, unused_sections};
 use crate::error::{CaseError, TomlError};
-use crate::geometry::{build_geometry, build_lattice, default_lattice};
+use crate::geometry::{default_lattice, geometry_and_lattice};
 use crate::schema::{CaseDocument, ExperimentTable, Units};
 use crate::values::{
     ALPHA_EXPECTED, check_alpha, choice, optional_finite, parse_alpha_list, positive, standard_gravity,
 };
-use wingrock_aero::{NonlinearOptions, Reading, SolverOptions, Wake};
+use wingrock_aero::{NonlinearOptions, Reading, SolverOptions};
 use wingrock_solver::{BetaUpdate, Dof, OuterIterationOptions};
 use wingrock_sweep::{AeroSource, Configuration, DetailSelection, FlightPoint, Pitch, SweepOptions, SweepSpec};
 
@@ -70,6 +70,8 @@ pub struct SweepCase {
     pub spec: SweepSpec,
     /// Sections and keys of the file that the sweep does not use.
     pub notes: Notes,
+    /// The `[uncertainty]` table, applied to each point's identified derivatives.
+    pub uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
 }
 
 /// Everything but the aerodynamics that every configuration shares.
@@ -300,6 +302,7 @@ impl SweepCase {
                 "[vortex_lift]",
                 "[sweep]",
                 "[experiment]",
+                "[uncertainty]",
             ],
             "sweep",
         );
@@ -335,6 +338,9 @@ impl SweepCase {
                 ..Default::default()
             },
         };
+        if let Some(u) = &raw.uncertainty {
+            wingrock_sweep::uncertainty::validate(u).map_err(CaseError::Uncertainty)?;
+        }
         Ok(Self {
             name: base_name,
             aero,
@@ -342,6 +348,7 @@ impl SweepCase {
             experiment,
             spec,
             notes,
+            uncertainty: raw.uncertainty.clone(),
         })
     }
 }
@@ -431,11 +438,13 @@ fn configuration(raw: &CaseDocument, name: String, shared: &Shared<'_>) -> Resul
                 ));
             }
             let r = raw.reference.as_ref();
-            let geometry = build_geometry(g, r.and_then(|r| r.area), r.and_then(|r| r.span))?;
-            let (lattice, wake) = match &raw.lattice {
-                Some(l) => build_lattice(l)?,
-                None => (default_lattice(), Wake::BodyX),
-            };
+            let (geometry, lattice, wake) = geometry_and_lattice(
+                g,
+                raw.lattice.as_ref(),
+                r.and_then(|r| r.area),
+                r.and_then(|r| r.span),
+                default_lattice(),
+            )?;
             AeroSource::VortexLattice {
                 geometry,
                 lattice,

@@ -5,11 +5,12 @@
 use crate::common::{Notes, unused_keys, unused_sections};
 use crate::error::CaseError;
 use crate::geometry::{build_geometry, build_lattice, count};
-use crate::schema::{CaseDocument, MassTable, UnsteadyTable};
+use crate::schema::{CaseDocument, MassTable, Units, UnsteadyTable};
 use crate::values::{choice, need};
 use wingrock_aero::{Geometry, LatticeSpec, Spacing};
 use wingrock_unsteady::{
-    FarWake, ForcedRoll, FreeRoll, Kutta, Motion, RollInertia, UnsteadyLattice, UnsteadyOptions, separation_default,
+    Apex, FarWake, ForcedRoll, FreeRoll, Kutta, Motion, RollInertia, UnsteadyLattice, UnsteadyOptions,
+    separation_default,
 };
 
 /// The unsteady lattice per semispan when `[lattice]` is absent (docs/unsteady.md,
@@ -181,6 +182,11 @@ impl UnsteadyCase {
                 ("truncate", FarWake::Truncate),
             ],
         )?;
+        options.apex = choice(
+            "unsteady.apex",
+            u.apex.as_deref(),
+            &[("attached", Apex::Attached), ("shed", Apex::Shed)],
+        )?;
         options.kutta = choice(
             "unsteady.kutta",
             u.kutta.as_deref(),
@@ -308,5 +314,64 @@ impl UnsteadyCase {
             duration,
             notes,
         })
+    }
+}
+
+/// What `wingrock identify` reads of an unsteady case beside [`UnsteadyCase`]: its α list and
+/// the rig values it copies into the derivative-table case it writes (units, `[mass] Ixx`,
+/// `flight.speed`, `flight.density`), as given.
+#[derive(Debug, Clone)]
+pub struct IdentifySource {
+    /// The `name` key.
+    pub name: Option<String>,
+    /// The declared unit system.
+    pub units: Option<Units>,
+    /// `flight.speed`.
+    pub speed: Option<f64>,
+    /// `flight.density`.
+    pub density: Option<f64>,
+    /// `mass.Ixx`.
+    pub ixx: Option<f64>,
+    alpha_deg: Option<toml::Value>,
+}
+
+impl IdentifySource {
+    /// Parse case text (the schema's key and type checks; values are checked by
+    /// [`UnsteadyCase`] at each α).
+    pub fn parse(text: &str) -> Result<Self, CaseError> {
+        let doc = CaseDocument::parse(text)?;
+        let flight = doc.flight.clone().unwrap_or_default();
+        Ok(Self {
+            name: doc.name.clone(),
+            units: doc.units,
+            speed: flight.speed,
+            density: flight.density,
+            ixx: doc.mass.as_ref().and_then(|m| m.Ixx),
+            alpha_deg: flight.alpha_deg,
+        })
+    }
+
+    /// The angles of attack, deg: `flag` (from the command line) when not empty, else
+    /// `flight.alpha_deg`, one angle or a list.
+    pub fn alphas_deg(&self, flag: &[f64]) -> Result<Vec<f64>, CaseError> {
+        if !flag.is_empty() {
+            return Ok(flag.to_vec());
+        }
+        let v = self.alpha_deg.as_ref().ok_or_else(|| {
+            CaseError::missing(
+                "flight.alpha_deg",
+                "an angle or a list of angles in deg, or give --alpha-deg",
+            )
+        })?;
+        let num = |x: &toml::Value| x.as_float().or_else(|| x.as_integer().map(|i| i as f64));
+        match v {
+            toml::Value::Array(a) => a
+                .iter()
+                .map(|x| num(x).ok_or_else(|| CaseError::invalid("flight.alpha_deg entry", x, "an angle in deg")))
+                .collect(),
+            x => num(x)
+                .map(|a| vec![a])
+                .ok_or_else(|| CaseError::invalid("flight.alpha_deg", x, "an angle or a list of angles in deg")),
+        }
     }
 }

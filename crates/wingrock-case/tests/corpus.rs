@@ -107,6 +107,31 @@ fn the_corpus_uses_every_key_of_the_schema() {
             }
         }
     }
+    // [uncertainty] flattens its derivative keys (serde lists no fields): its own keys, and
+    // the keys of one derivative's entry and of a correlation, by name.
+    for p in [
+        "uncertainty.samples",
+        "uncertainty.seed",
+        "uncertainty.correlation",
+        "uncertainty.Cl_pp.sd",
+        "uncertainty.Cl_pp.relative",
+        "uncertainty.Cl_pp.distribution",
+    ] {
+        if !used.contains(p) {
+            missing.push(p.to_string());
+        }
+    }
+    let correlation_keys = ["between", "rho"];
+    let seeds_correlation = corpus().iter().any(|(_, text)| {
+        let v: toml::Value = toml::from_str(text).unwrap();
+        v.get("uncertainty")
+            .and_then(|u| u.get("correlation"))
+            .and_then(|c| c.as_array())
+            .is_some_and(|c| c.iter().any(|t| correlation_keys.iter().all(|k| t.get(k).is_some())))
+    });
+    if !seeds_correlation {
+        missing.push("uncertainty.correlation.{between, rho}".into());
+    }
     for key in DERIVATIVE_KEYS.iter().chain(&["alpha_deg"]) {
         let p = format!("derivatives.{key}");
         if !used.contains(&p) {

@@ -222,6 +222,7 @@ fn unsteady_bad_keys_are_named() {
         ("[unsteady]\ntime_step = -1.0\n", "time_step"),
         ("[unsteady]\nmotion = \"spin\"\n", "motion"),
         ("[unsteady]\nkutta = \"maybe\"\n", "unsteady.kutta"),
+        ("[unsteady]\napex = \"maybe\"\n", "unsteady.apex"),
         ("[unsteady]\nbogus = 1.0\n", "bogus"),
         (
             "[unsteady]\nreduced_frequency = -0.1\nmotion = \"forced-roll\"\n",

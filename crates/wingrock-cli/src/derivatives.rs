@@ -14,7 +14,8 @@ use serde_json::{Value, json};
 use std::path::Path;
 use wingrock_aero::average_conditions::{AverageDerivatives, Reading, RecipeOptions, average_derivatives};
 use wingrock_aero::{
-    AeroModel, AxisDerivatives, FlightState, NonlinearOptions, Spacing, VortexLatticeOracle, effect_ladder,
+    AeroModel, AxisDerivatives, FlightState, NonlinearOptions, SolverOptions, Spacing, VortexLatticeOracle,
+    effect_ladder,
 };
 use wingrock_case::PlanformCase;
 
@@ -25,6 +26,45 @@ pub(crate) fn load_case(path: &Path, cli_alphas: &[f64], command: &str) -> Resul
         |t, n| PlanformCase::parse(t, n, cli_alphas, command),
         |c| &c.notes,
     )
+}
+
+/// The case of `wingrock derivatives --avl FILE`: the file's geometry, lattice and Mach, the
+/// default vortex-lift options, and `alphas_deg`.
+pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<PlanformCase, String> {
+    if alphas_deg.is_empty() {
+        return Err("--avl needs at least one --alpha-deg (an AVL geometry file has no flight condition)".into());
+    }
+    let (file, m) = crate::avl_case::load(path)?;
+    if !(0.0..0.99).contains(&m.mach) {
+        return Err(format!(
+            "{}: Mach = {}: expected a Mach number in [0, 0.99) (Prandtl-Glauert)",
+            path.display(),
+            m.mach
+        ));
+    }
+    let title = file.title;
+    let defaults = PlanformCase::defaults();
+    Ok(PlanformCase {
+        name: if title.is_empty() {
+            crate::case::stem(path)
+        } else {
+            title
+        },
+        geometry: m.geometry,
+        spec: m.spec,
+        options: SolverOptions {
+            mach: m.mach,
+            ..SolverOptions::default()
+        },
+        alphas_deg: alphas_deg
+            .iter()
+            .map(|&a| angle_flag("--alpha-deg", a))
+            .collect::<Result<_, _>>()?,
+        nonlinear: defaults.0,
+        potential: false,
+        average: defaults.1,
+        notes: Vec::new(),
+    })
 }
 
 /// The nonlinear oracle of a case: the case's effects, or every effect off for `potential`.
@@ -142,7 +182,19 @@ fn spacing_name(s: Spacing) -> &'static str {
     match s {
         Spacing::Uniform => "uniform",
         Spacing::Cosine => "cosine",
+        Spacing::Avl(_) => "avl",
     }
+}
+
+/// The output of `wingrock derivatives`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Format {
+    /// Tables.
+    Table,
+    /// A JSON array, one object per angle of attack.
+    Json,
+    /// AVL's `ST` layout, one block per angle of attack (docs/avl.md).
+    AvlSt,
 }
 
 /// `wingrock derivatives CASE [--alpha-deg A]... [--beta-deg B] [--potential] [--json]`.
@@ -153,12 +205,19 @@ fn spacing_name(s: Spacing) -> &'static str {
 /// of each effect; the JSON says which with `"vortex_lift"`.
 pub fn derivatives(
     path: &Path,
+    from_avl: bool,
     alphas_deg: &[f64],
     beta_deg: f64,
     potential: bool,
-    json: bool,
+    format: Format,
+    vtk: Option<&Path>,
 ) -> Result<String, String> {
-    let case = load_case(path, alphas_deg, "derivatives")?;
+    let json = format == Format::Json;
+    let case = if from_avl {
+        avl_case(path, alphas_deg)?
+    } else {
+        load_case(path, alphas_deg, "derivatives")?
+    };
     let potential = potential || case.potential;
     let beta_deg = beta_flag(beta_deg)?;
     // --potential skips the suction tables (one more pass over the lattice)
@@ -187,6 +246,28 @@ pub fn derivatives(
             Some(o) => Some(nonlinear_record(o, &case, a.to_radians(), beta_deg.to_radians())?),
         };
         records.push((a, d, nl));
+    }
+    if let Some(dir) = vtk {
+        let states = case
+            .alphas_deg
+            .iter()
+            .map(|&a| {
+                let s = FlightState::steady(a.to_radians(), beta_deg.to_radians()).map_err(|e| e.to_string())?;
+                Ok((
+                    format!("alpha = {a} deg, beta = {beta_deg} deg"),
+                    model_ref.unit_solutions().circulation(&s),
+                ))
+            })
+            .collect::<Result<Vec<_>, String>>()?;
+        crate::vtk::write_steady(dir, &case.name, model_ref.geometry(), model_ref.lattice(), &states)?;
+    }
+    if format == Format::AvlSt {
+        let strips = model_ref.lattice().strips().len();
+        return Ok(records
+            .iter()
+            .map(|(_, d, _)| crate::avl_case::avl_st(&case.name, &case.geometry, case.options.mach, d, n, strips))
+            .collect::<Vec<_>>()
+            .join("\n"));
     }
     let model_name = if potential {
         "potential-flow vortex lattice"
@@ -221,6 +302,11 @@ pub fn derivatives(
                     "body": axis_json(&d.body),
                     "stability": axis_json(&d.stability),
                 });
+                for (key, sp) in [("sspace", case.spec.span_spacing), ("cspace", case.spec.chord_spacing)] {
+                    if let Spacing::Avl(p) = sp {
+                        v["lattice"][key] = json!(p);
+                    }
+                }
                 if let Some(nl) = nl {
                     let effects: Vec<Value> = nl
                         .effects

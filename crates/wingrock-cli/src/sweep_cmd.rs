@@ -121,14 +121,28 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
         } => {
             let cycles = std::slice::from_ref(cycle);
             let d = &c.derivatives;
+            let mut rec = PredictRecord::with_cycles(
+                alpha_deg,
+                dof,
+                method_label(o.dof, o.method, o.kinematics, d.cl0).to_string(),
+                cycles,
+                origin_stable,
+            );
+            // The band of the identified derivatives at this point (docs/uncertainty.md); the
+            // spec was checked when the case was read, so a failure here is a relative σ of a
+            // derivative the iteration identified as non-finite, and the point keeps no band.
+            if let Some(spec) = &case.uncertainty {
+                let opts = wingrock_solver::PredictOptions {
+                    dof: o.dof,
+                    method: o.method,
+                    kinematics: o.kinematics,
+                };
+                rec.uncertainty = wingrock_sweep::uncertainty::monte_carlo(c, spec, &opts)
+                    .ok()
+                    .map(|b| crate::output::UncertaintyRecord::from_band(&b));
+            }
             (
-                PredictRecord::with_cycles(
-                    alpha_deg,
-                    dof,
-                    method_label(o.dof, o.method, o.kinematics, d.cl0).to_string(),
-                    cycles,
-                    origin_stable,
-                ),
+                rec,
                 Some(DerivativeRecord {
                     converged: true,
                     beta_ave_deg: beta_ave.to_degrees(),
@@ -480,25 +494,46 @@ fn reading_name(r: Reading) -> &'static str {
 pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
     let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
-        // Fail before the work, not after it.
-        let probe = dir.join(".wingrock-write-test");
-        std::fs::write(&probe, b"")
-            .map_err(|e| format!("cannot write into output directory {}: {e}", dir.display()))?;
-        let _ = std::fs::remove_file(&probe);
+        check_out_dir(dir)?;
     }
-    let result = if std::io::stderr().is_terminal() {
+    let result = run(&case.spec, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
+    finish(path, &case, &result, out, json, csv_out)
+}
+
+/// The progress observer of a command: a bar when stderr is a terminal, nothing otherwise.
+pub(crate) fn progress() -> Result<Box<dyn wingrock_sweep::Progress>, String> {
+    if std::io::stderr().is_terminal() {
         let bar = indicatif::ProgressBar::new(0);
         bar.set_style(
             indicatif::ProgressStyle::with_template("{spinner} sweep [{bar:40}] {pos}/{len} ({eta})")
                 .map_err(|e| e.to_string())?,
         );
-        run(&case.spec, &Bar(bar))
+        Ok(Box::new(Bar(bar)))
     } else {
-        run(&case.spec, &Silent)
+        Ok(Box::new(Silent))
     }
-    .map_err(|e| format!("{}: {e}", path.display()))?;
-    let records: Vec<SweepRecord> = result.points.iter().map(|p| record(&case, &result, p)).collect();
+}
+
+/// Fail before the work, not after it: create `dir` and check that it takes a file.
+pub(crate) fn check_out_dir(dir: &Path) -> Result<(), String> {
+    std::fs::create_dir_all(dir).map_err(|e| format!("cannot create output directory {}: {e}", dir.display()))?;
+    let probe = dir.join(".wingrock-write-test");
+    std::fs::write(&probe, b"").map_err(|e| format!("cannot write into output directory {}: {e}", dir.display()))?;
+    let _ = std::fs::remove_file(&probe);
+    Ok(())
+}
+
+/// Everything after the computation, shared by `sweep` and `merge` so that both write the same
+/// files: the records, the output files into `out`, and the report on stdout.
+pub(crate) fn finish(
+    path: &Path,
+    case: &SweepCase,
+    result: &SweepResult,
+    out: Option<&Path>,
+    json: bool,
+    csv_out: bool,
+) -> Result<Report, String> {
+    let records: Vec<SweepRecord> = result.points.iter().map(|p| record(case, result, p)).collect();
     let mut report = Report {
         points: records.len(),
         failed: records.iter().filter(|r| r.predict.status == "error").count(),
@@ -520,7 +555,7 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
     }
 
     if let Some(dir) = out {
-        write_outputs(dir, &case, &result, &records)?;
+        write_outputs(dir, case, result, &records)?;
     }
     if json {
         report.text = serde_json::to_string_pretty(&records)
@@ -532,7 +567,7 @@ pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Resu
         report.text = csv_text(&records)?;
         return Ok(report);
     }
-    let mut text = summary(&case, &result, &records);
+    let mut text = summary(case, result, &records);
     if let Some(dir) = out {
         text.push_str(&format!(
             "wrote results.csv, results.json and plots into {}\n",
@@ -680,7 +715,24 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
             fs.len()
         ),
     };
+    // The Monte Carlo band of an [uncertainty] table: the 5 % and 95 % quantiles, dashed in the
+    // colour of their series.
+    let band = |which: &dyn Fn(&crate::output::UncertaintyRecord) -> [Option<f64>; 2]| -> Vec<Curve> {
+        let mut out = Vec::new();
+        if case.uncertainty.is_none() {
+            return out;
+        }
+        for (k, name) in [(0usize, "5 %"), (1, "95 %")] {
+            for mut c in per_series(&|rec| rec.predict.uncertainty.as_ref().and_then(|u| which(u)[k])) {
+                c.stroke = Stroke::Dashed;
+                c.label = format!("{}: {name} quantile (Monte Carlo)", c.label);
+                out.push(c);
+            }
+        }
+        out
+    };
     let mut curves = per_series(&|rec| stable_only(rec, rec.predict.amplitude_deg));
+    curves.extend(band(&|u| [u.amplitude_deg_q05, u.amplitude_deg_q95]));
     if let Some(c) = experiment.and_then(|e| measured(e, &e.amplitude_deg)) {
         curves.push(c);
     }
@@ -701,6 +753,7 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         )?,
     ));
     let mut curves = per_series(&|rec| stable_only(rec, rec.predict.period_s));
+    curves.extend(band(&|u| [u.period_s_q05, u.period_s_q95]));
     if let Some(c) = experiment.and_then(|e| measured(e, &e.period_s)) {
         curves.push(c);
     }

@@ -11,14 +11,29 @@ use std::path::Path;
 use wingrock_case::{UnsteadyCase, UnsteadyRun};
 use wingrock_unsteady::{Motion, Progress, RunOutcome, RunStatus, SheetKind, UnsteadyLattice, UnsteadyOptions};
 
-struct Setup {
-    name: String,
+pub(crate) struct Setup {
+    pub(crate) name: String,
     alpha_deg: f64,
-    lattice: UnsteadyLattice,
-    motion: Motion,
+    pub(crate) lattice: UnsteadyLattice,
+    pub(crate) motion: Motion,
     duration: f64,
     /// c_r / V in seconds (None without a speed).
-    time_unit_s: Option<f64>,
+    pub(crate) time_unit_s: Option<f64>,
+}
+
+/// Parse case text and build its lattice and motion (`wingrock identify` at each α); the notes
+/// are dropped.
+pub(crate) fn parse(text: &str, motion: Option<&str>, alpha_deg: Option<f64>) -> Result<Setup, String> {
+    let parsed = UnsteadyCase::parse(text, motion, alpha_deg).map_err(|e| e.to_string())?;
+    let run = parsed.build().map_err(|e| e.to_string())?;
+    Ok(Setup {
+        name: parsed.name,
+        alpha_deg: parsed.alpha_deg,
+        lattice: run.lattice,
+        motion: run.motion,
+        duration: run.duration,
+        time_unit_s: parsed.time_unit_s,
+    })
 }
 
 /// The `--json` contract of `wingrock unsteady`.
@@ -87,6 +102,7 @@ pub fn unsteady(
     alpha_deg: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
+    vtk: Option<&Path>,
 ) -> Result<String, String> {
     let parsed = crate::case::load(case, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
     let UnsteadyRun {
@@ -133,6 +149,10 @@ pub fn unsteady(
     let out = result?;
     if let Some(dir) = out_dir {
         write_outputs(dir, &setup, &out)?;
+    }
+    if let Some(dir) = vtk {
+        let t = out.history.time.last().copied().unwrap_or(0.0);
+        crate::vtk::write_unsteady(dir, &setup.name, &[(t, &out.wake)])?;
     }
     if json {
         let r = record(&setup, &out);

@@ -5,15 +5,18 @@
 use crate::support::run;
 use std::path::PathBuf;
 
-const COMMANDS: [&str; 8] = [
+const COMMANDS: [&str; 11] = [
     "",
     "predict",
     "simulate",
     "derivatives",
     "sweep",
+    "continue",
     "aero",
     "unsteady",
+    "identify",
     "validate",
+    "merge",
 ];
 
 fn snapshot(name: &str) -> PathBuf {

@@ -18,6 +18,15 @@ fn delta_wing(sweep_rad: f64) -> Result<Geometry, Box<dyn std::error::Error>> {
     )?)
 }
 
+/// The apex rule from `APEX` (1, the default: attached; 0: shed).
+fn apex() -> Apex {
+    if env("APEX", 1.0) > 0.5 {
+        Apex::Attached
+    } else {
+        Apex::Shed
+    }
+}
+
 /// A number from the environment variable `k`, or `d`.
 fn env(k: &str, d: f64) -> f64 {
     std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
@@ -89,20 +98,35 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
         }
         "sep" => {
-            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
-            let delta = delta_wing((4.0f64).atan())?;
-            for adeg in [10.09f64, 20.53] {
+            let n = env("N", 8.0) as usize;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let delta = delta_wing(env("SWEEP", 4.0f64.atan().to_degrees()).to_radians())?;
+            for adeg in [env("A1", 10.09), env("A2", 20.53)] {
                 let a = adeg.to_radians();
                 let opts = UnsteadyOptions {
-                    time_step: 0.0625,
-                    wake_length: 3.0,
+                    time_step: env("DT", 0.0625),
+                    wake_length: env("WL", 3.0),
+                    kutta: match env("KUTTA", 0.0) as i32 {
+                        1 => Kutta::Implicit,
+                        2 => Kutta::ImplicitTrailingEdge,
+                        _ => Kutta::Explicit,
+                    },
+                    apex: apex(),
                     ..Default::default()
                 };
                 let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
                 let t0 = Instant::now();
-                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, 8.0, None);
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, env("DUR", 8.0), None);
                 match out {
                     Ok(out) => {
+                        let h = &out.history;
+                        for i in (0..h.time.len()).step_by(env("EVERY", 8.0) as usize) {
+                            let g = h.coefficients[i].CL;
+                            print!("{:.1}:{:.3} ", h.time[i], g);
+                        }
+                        println!();
+                        let gb = &out.wake.bound_gamma;
+                        println!("mean bound gamma {:.4}", gb.iter().sum::<f64>() / gb.len() as f64);
                         let c = out.history.coefficients.last().unwrap();
                         println!(
                             "alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}",
@@ -146,6 +170,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 wake_length: env("WL", 2.0),
                 core_fraction: env("CF", 0.5),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
+                max_node_speed: env("MAXSPEED", 5.0),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -155,7 +181,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let mut fr = FreeRoll::new(env("PHI0", 5.0).to_radians(), inertia);
             fr.max_time = env("TMAX", 1500.0);
             let t0 = Instant::now();
-            let out = ul.run(&Motion::FreeRoll(fr), 0.0, None)?;
+            // the roll-angle peaks as they happen, so a run that stops still shows its amplitudes
+            let last = std::cell::RefCell::new((0.0f64, 0.0f64, 0.0f64));
+            let obs = |p: Progress| {
+                let mut l = last.borrow_mut();
+                let (phi_1, phi_2, _) = *l;
+                if phi_1.abs() > phi_2.abs() && phi_1.abs() >= p.phi.abs() && phi_1 * phi_2 > 0.0 {
+                    eprint!("{:.0}:{:+.1} ", p.time, phi_1.to_degrees());
+                }
+                *l = (p.phi, phi_1, p.time);
+            };
+            let out = ul.run(&Motion::FreeRoll(fr), 0.0, Some(&obs));
+            eprintln!();
+            let out = out?;
             let h = &out.history;
             let k = h.time.len();
             for i in (0..k).step_by((k / 60).max(1)) {
@@ -190,6 +228,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 wake_length: env("WL", 2.0),
                 core_fraction: env("CF", 0.5),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
                 kutta: match env("KUTTA", 0.0) as i32 {
                     1 => Kutta::Implicit,
                     2 => Kutta::ImplicitTrailingEdge,
@@ -280,6 +319,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             let opts = UnsteadyOptions {
                 time_step: env("DT", 0.125),
                 leading_edge_separation: env("LE", 1.0) > 0.5,
+                apex: apex(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -297,6 +337,49 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 id.first_order_cycle(c1, a, b_ref),
                 t0.elapsed()
             );
+        }
+        "gmap" => {
+            let spec = LatticeSpec::new(8, 8, Spacing::Uniform);
+            let delta = delta_wing((4.0f64).atan())?;
+            let a = env("ALPHA", 10.0).to_radians();
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.0625),
+                wake_length: env("WL", 3.0),
+                apex: apex(),
+                ..Default::default()
+            };
+            let ul = UnsteadyLattice::new(&delta, &spec, a, opts)?;
+            for dur in [0.0625, 0.125, 0.5, 2.0, 8.0] {
+                let out = ul.run(&Motion::Impulsive { beta: 0.0 }, dur, None)?;
+                let g = &out.wake.bound_gamma;
+                let (nr, nc) = out.wake.bound_shape;
+                println!("t {dur}: CL {:.4}", out.history.coefficients.last().unwrap().CL);
+                for i in 0..nr {
+                    println!(
+                        "  row {i}: {}",
+                        (0..nc)
+                            .map(|j| format!("{:8.4}", g[i * nc + j]))
+                            .collect::<Vec<_>>()
+                            .join(" ")
+                    );
+                }
+                for sh in &out.wake.sheets {
+                    let n = sh.gamma.len();
+                    for k in [0, 1, n / 2, n - 1] {
+                        if k < n {
+                            println!(
+                                "  {:?} age {k}: {}",
+                                sh.kind,
+                                sh.gamma[k]
+                                    .iter()
+                                    .map(|x| format!("{:8.4}", x))
+                                    .collect::<Vec<_>>()
+                                    .join(" ")
+                            );
+                        }
+                    }
+                }
+            }
         }
         "stepcost" => {
             let opts = UnsteadyOptions {
