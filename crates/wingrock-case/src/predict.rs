@@ -164,8 +164,9 @@ pub struct PredictCase {
     pub alphas_deg: Vec<f64>,
     /// Sections and keys of the file that these commands do not use.
     pub notes: Notes,
-    /// The `[uncertainty]` table (docs/uncertainty.md), checked (`predict` only).
-    pub uncertainty: Option<wingrock_sweep::uncertainty::UncertaintySpec>,
+    /// The `[uncertainty]` table (docs/uncertainty.md), checked (`predict` only); boxed, so that
+    /// the two kinds of [`RollCase`] stay close in size.
+    pub uncertainty: Option<Box<wingrock_sweep::uncertainty::UncertaintySpec>>,
     /// Pitch attitude override, deg (None: θ = α).
     theta_deg: Option<f64>,
     speed: f64,
@@ -250,7 +251,7 @@ impl PredictCase {
             model,
             alphas_deg,
             notes,
-            uncertainty: doc.uncertainty.clone(),
+            uncertainty: doc.uncertainty.clone().map(Box::new),
             theta_deg,
             speed,
             density,
