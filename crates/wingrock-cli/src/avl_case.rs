@@ -4,32 +4,16 @@
 //! `wingrock_aero::avl`; this module reads the file and formats.
 
 //!
-//! A leaf of the CLI's modules: the case parsers call it, it calls none of them.
+//! The case crate resolves `geometry.avl` through the loader that `case::with_case_dir`
+//! installs, which calls [`case_geometry`].
 
-use std::cell::RefCell;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use wingrock_aero::{AvlFile, AvlModel, Geometry, LatticeSpec, StabilityDerivatives, Wake};
-
-thread_local! {
-    // The directory of the case file being parsed: `geometry.avl` is relative to it. The case
-    // parsers take text (their tests give none), so the commands that read a case file set it
-    // around the parse instead of threading a path through every parser.
-    static CASE_DIR: RefCell<Option<PathBuf>> = const { RefCell::new(None) };
-}
-
-/// Run `f` (a case parse) with `case`'s directory as the base of `geometry.avl`.
-pub fn with_case_dir<T>(case: &Path, f: impl FnOnce() -> T) -> T {
-    let dir = case.parent().map(Path::to_path_buf).unwrap_or_default();
-    let old = CASE_DIR.with(|d| d.replace(Some(dir)));
-    let out = f();
-    CASE_DIR.with(|d| *d.borrow_mut() = old);
-    out
-}
 
 /// Read, parse and map an AVL file; errors name the file and the line.
 pub fn load(path: &Path) -> Result<(AvlFile, AvlModel), String> {
     // the case-file reader's size cap and UTF-8 check apply to AVL files too
-    let text = crate::case::read_case_text(path).map_err(|e| {
+    let text = crate::text_file::read_case_text(path).map_err(|e| {
         e.to_string()
             .replace("case file", "AVL file")
             .replace("a TOML case", "an AVL")
@@ -39,29 +23,9 @@ pub fn load(path: &Path) -> Result<(AvlFile, AvlModel), String> {
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// The geometry and lattice of `[geometry] avl = "…"`.
-/// `others` are the other `[geometry]` keys given.
-pub fn case_geometry(
-    file: &str,
-    others: &[&str],
-    lattice_given: bool,
-    reference_given: bool,
-) -> Result<(Geometry, LatticeSpec, Wake), String> {
-    if let Some(k) = others.first() {
-        return Err(format!(
-            "key geometry.{k} given beside geometry.avl: expected the AVL file alone to define the geometry"
-        ));
-    }
-    if lattice_given {
-        return Err(
-            "table [lattice] given beside geometry.avl: expected the AVL file to define the lattice (Nchord Cspace Nspan Sspace)"
-                .into(),
-        );
-    }
-    if reference_given {
-        return Err("[reference] area or span given beside geometry.avl: expected the AVL file's Sref, Bref".into());
-    }
-    let base = CASE_DIR.with(|d| d.borrow().clone()).unwrap_or_default();
+/// The geometry and lattice of `[geometry] avl = "…"`, the file relative to `base` (the case
+/// file's directory); the case crate checks that no other geometry key is given.
+pub fn case_geometry(base: &Path, file: &str) -> Result<(Geometry, LatticeSpec, Wake), String> {
     let (_, m) = load(&base.join(file))?;
     if m.mach != 0.0 {
         return Err(format!(

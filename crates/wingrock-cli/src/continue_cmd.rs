@@ -4,11 +4,11 @@
 //! The case is read through [`load`], the one place that knows which case reader is used, so
 //! that the glue can be re-pointed at another case crate by changing that function only.
 
-use crate::case::{CaseFile, DofChoice, num};
 use crate::plots::{Chart, Curve, Stroke, chart};
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
+use wingrock_case::{PredictCase, num};
 use wingrock_continuation::{
     BranchEnd, BranchStart, CaseFamily, ContinuationOptions, CycleStart, Diagram, FirstOrderMethod, Parameter,
     ParameterRange, SpecialKind, diagram,
@@ -29,7 +29,7 @@ struct LoadedCase {
 
 /// Read the case through the CLI's case reader (the one call to re-point).
 fn load(path: &Path) -> Result<LoadedCase, String> {
-    let cf = CaseFile::read(path).map_err(|e| e.to_string())?;
+    let cf = crate::case::load(path, |t, n| PredictCase::parse(t, n, "continue"), |c| &c.notes)?;
     let alpha_deg = *cf
         .alphas_deg
         .first()
@@ -38,12 +38,9 @@ fn load(path: &Path) -> Result<LoadedCase, String> {
     Ok(LoadedCase {
         name: cf.name.clone(),
         case,
-        dof: match cf.dof {
-            DofChoice::One => Dof::One,
-            DofChoice::Three => Dof::Three,
-        },
-        method: cf.method,
-        kinematics: cf.kinematics,
+        dof: cf.model.dof,
+        method: cf.model.method,
+        kinematics: cf.model.kinematics,
         alphas: cf.alphas_deg.len(),
     })
 }
@@ -363,6 +360,7 @@ fn svg(d: &Diagram, u: &Units, case_name: &str) -> Result<String, String> {
             x_zero: false,
             subtitle: case_name,
             headroom: 0.25,
+            empty_note: "no limit cycle found along the range",
         },
         &curves,
     )

@@ -4,11 +4,12 @@
 //! `wingrock predict` and `wingrock sweep` run through the paper's theory unchanged. The table in
 //! `--out DIR` is also the cache: a rerun of the same case, α and design reads it back.
 
-use crate::unsteady_cmd::{RawCase, parse};
+use crate::unsteady_cmd::parse;
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
+use wingrock_case::IdentifySource;
 use wingrock_unsteady::{IdentifiedDerivatives, Motion};
 
 /// The forced-roll design at reference reduced frequency `k0`: three amplitudes at `k0` separate
@@ -67,27 +68,6 @@ fn fnv(parts: &[&[u8]]) -> String {
     format!("{h:016x}")
 }
 
-fn alphas_of(raw: &RawCase, flag: &[f64]) -> Result<Vec<f64>, String> {
-    if !flag.is_empty() {
-        return Ok(flag.to_vec());
-    }
-    let v = raw
-        .flight
-        .as_ref()
-        .and_then(|f| f.alpha_deg.clone())
-        .ok_or("missing key flight.alpha_deg: expected an angle or a list of angles in deg, or give --alpha-deg")?;
-    let num = |x: &toml::Value| x.as_float().or_else(|| x.as_integer().map(|i| i as f64));
-    match &v {
-        toml::Value::Array(a) => a
-            .iter()
-            .map(|x| num(x).ok_or_else(|| format!("invalid flight.alpha_deg entry {x}: expected an angle in deg")))
-            .collect(),
-        x => num(x)
-            .map(|a| vec![a])
-            .ok_or_else(|| format!("invalid flight.alpha_deg = {x}: expected an angle or a list of angles in deg")),
-    }
-}
-
 /// Run the command; returns the text for stdout.
 pub fn identify(
     case: &Path,
@@ -96,10 +76,10 @@ pub fn identify(
     out_dir: Option<&Path>,
     json: bool,
 ) -> Result<String, String> {
-    let text = crate::case::read_case_text(case).map_err(|e| e.0)?;
+    let text = crate::case::read_case_text(case)?;
     let at = |e: String| format!("{}: {e}", case.display());
-    let raw: RawCase = toml::from_str(&text).map_err(|e| at(e.to_string().trim_end().replace("\n", " ")))?;
-    let alphas = alphas_of(&raw, alpha_flag).map_err(at)?;
+    let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
+    let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(0.025);
     if !(k0.is_finite() && k0 > 0.0 && k0 <= 2.0) {
         return Err(format!(
@@ -125,7 +105,10 @@ pub fn identify(
         Some(s) => s.rows,
         None => {
             // each α is an independent set of runs: parallel over α, and over the design inside
-            let results: Vec<Result<Row, String>> = alphas.par_iter().map(|&a| one_alpha(&text, a, k0)).collect();
+            let results: Vec<Result<Row, String>> = alphas
+                .par_iter()
+                .map(|&a| crate::case::with_case_dir(case, || one_alpha(&text, a, k0)))
+                .collect();
             results.into_iter().collect::<Result<Vec<_>, _>>().map_err(at)?
         }
     };
@@ -236,10 +219,10 @@ fn one_alpha(text: &str, alpha_deg: f64, k0: f64) -> Result<Row, String> {
 
 /// The identified table as a case for `wingrock predict` and `wingrock sweep` (the user-data
 /// derivative-table path), with the rig of the source case.
-fn table_case(raw: &RawCase, rows: &[Row], key: &str, case: &Path, text: &str) -> Result<String, String> {
+fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path, text: &str) -> Result<String, String> {
     let mut rows: Vec<&Row> = rows.iter().collect();
     rows.sort_by(|a, b| a.alpha_deg.total_cmp(&b.alpha_deg));
-    let first = parse(text, Some("impulsive"), Some(rows[0].alpha_deg))?;
+    let first = crate::case::with_case_dir(case, || parse(text, Some("impulsive"), Some(rows[0].alpha_deg)))?;
     let (s_ref, b_ref, _) = first.lattice.lattice().reference();
     let c_r = first.lattice.lattice().root_chord();
     let list = |f: &dyn Fn(&Row) -> f64| {
@@ -265,7 +248,7 @@ fn table_case(raw: &RawCase, rows: &[Row], key: &str, case: &Path, text: &str) -
     );
     match &raw.units {
         Some(u) => {
-            let _ = writeln!(s, "units = {u:?}");
+            let _ = writeln!(s, "units = \"{u:?}\"");
         }
         None => {
             let _ = writeln!(
@@ -280,17 +263,15 @@ fn table_case(raw: &RawCase, rows: &[Row], key: &str, case: &Path, text: &str) -
         s_ref * c_r * c_r,
         b_ref * c_r
     );
-    if let Some(ixx) = raw.mass.as_ref().and_then(|m| m.Ixx) {
+    if let Some(ixx) = raw.ixx {
         let _ = writeln!(s, "[mass]\nIxx = {ixx:e}");
     }
     let _ = writeln!(s, "[flight]");
-    if let Some(f) = &raw.flight {
-        if let Some(v) = f.speed {
-            let _ = writeln!(s, "speed = {v:e}");
-        }
-        if let Some(r) = f.density {
-            let _ = writeln!(s, "density = {r:e}");
-        }
+    if let Some(v) = raw.speed {
+        let _ = writeln!(s, "speed = {v:e}");
+    }
+    if let Some(r) = raw.density {
+        let _ = writeln!(s, "density = {r:e}");
     }
     let _ = writeln!(s, "alpha_deg = {}", list(&|r| r.alpha_deg));
     let _ = writeln!(s, "[derivatives]\nalpha_deg = {}", list(&|r| r.alpha_deg));

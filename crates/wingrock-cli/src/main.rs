@@ -9,13 +9,12 @@ mod case;
 mod commands;
 mod continue_cmd;
 mod derivatives;
-mod geometry_case;
 mod identify_cmd;
 mod output;
 mod plots;
 mod shard_cmd;
-mod sweep_case;
 mod sweep_cmd;
+mod text_file;
 mod unsteady_cmd;
 mod validate;
 mod vtk;
@@ -192,7 +191,8 @@ enum Command {
     /// Run the unsteady vortex lattice with leading-edge separation: an impulsive start, a
     /// forced roll, or the wing free to roll on its sting (keys in docs/unsteady.md).
     Unsteady {
-        /// The case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady].
+        // `help =` rather than a doc comment: rustdoc reads `[geometry]` as a link.
+        #[arg(help = "The case file (TOML): [geometry], [lattice], [flight], [mass], [unsteady]")]
         case: PathBuf,
         /// The motion; overrides `unsteady.motion`.
         #[arg(long, value_parser = ["impulsive", "forced-roll", "free-roll"])]

@@ -10,10 +10,10 @@
 //! for bit. TOML would be exact too, but reading 10⁴ points of it took 1.5 s (docs/cluster.md).
 
 use crate::output::Report;
-use crate::sweep_case::parse;
 use crate::sweep_cmd::{check_out_dir, finish, progress};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
+use wingrock_case::SweepCase;
 use wingrock_sweep::{Shard, ShardResult, merge, run_shard};
 
 /// Largest shard file read, MiB: a 10⁵-point sweep with full iteration histories is far below.
@@ -48,13 +48,8 @@ fn shard_name(s: Shard) -> String {
 /// `wingrock sweep CASE --shard K/N --out DIR`: compute the share, write `DIR/shard-K-of-N.msgpack`.
 pub fn sweep_shard(path: &Path, shard: &str, out: &Path) -> Result<Report, String> {
     let shard = parse_shard(shard)?;
-    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let case =
-        crate::avl_case::with_case_dir(path, || parse(&text, &stem)).map_err(|e| format!("{}: {e}", path.display()))?;
+    let text = crate::case::read_case_text(path)?;
+    let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
     check_out_dir(out)?;
     let result = run_shard(&case.spec, shard, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
     let (points, onsets) = (result.points.len(), result.onsets.len());
@@ -143,11 +138,8 @@ pub fn merge_dirs(dirs: &[PathBuf], out: Option<&Path>, json: bool, csv_out: boo
         ));
     }
     let path = PathBuf::from(&first.case_path);
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let case = crate::avl_case::with_case_dir(&path, || parse(&first.case_text, &stem))
+    let stem = crate::case::stem(&path);
+    let case = crate::case::with_case_dir(&path, || SweepCase::parse(&first.case_text, &stem))
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let results = shards.into_iter().map(|s| s.result).collect();
     let result = merge(&case.spec, results, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;

@@ -7,33 +7,51 @@
 //! `results.json` and the SVG plots are written into DIR. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
-use crate::output::{PredictRecord, Report, fmt_opt, table};
+use crate::output::{PredictRecord, Report, fmt_opt, footnote, footnotes, table};
 use crate::plots::{Chart, Curve, Stroke, chart};
-use crate::sweep_case::{AeroKind, Experiment, SweepCase, parse};
 use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
 use wingrock_aero::Reading;
-use wingrock_dynamics::Kinematics;
-use wingrock_solver::{Criticality, Dof, Method, OuterOutcome};
+use wingrock_case::{Experiment, SweepCase};
+use wingrock_solver::{Criticality, Dof, OuterOutcome, method_label};
 use wingrock_sweep::{AlphaPoint, CycleDetail, Progress, Series, Silent, SweepResult, run};
 
-/// The converged average-condition derivatives of one point (per rad, body axes).
+/// The average-condition derivatives of one point (per rad, body axes): at the converged
+/// iteration, or, for a point without a cycle, at the outer iteration where it failed (so that
+/// the row shows which derivative failed; null where that iteration did not get so far).
 #[derive(Debug, Clone, Serialize)]
 #[allow(non_snake_case)]
 pub struct DerivativeRecord {
-    /// β_ave of the converged iteration, deg.
+    /// Whether these are the converged iteration's (false: the failing iteration's).
+    pub converged: bool,
+    /// β_ave of that iteration, deg.
     pub beta_ave_deg: f64,
-    /// p̄_ave of the converged iteration.
-    pub pbar_ave: f64,
+    /// p̄_ave of that iteration (null if it stopped at Ω² ≤ 0, before p̄_ave).
+    pub pbar_ave: Option<f64>,
     /// C_lβ (secant at β_ave).
     pub Cl_beta: f64,
     /// C_lp0.
-    pub Cl_p0: f64,
+    pub Cl_p0: Option<f64>,
     /// C_lpβ.
-    pub Cl_pbeta: f64,
+    pub Cl_pbeta: Option<f64>,
     /// C_lpp.
-    pub Cl_pp: f64,
+    pub Cl_pp: Option<f64>,
+}
+
+impl DerivativeRecord {
+    fn at_step(step: &wingrock_solver::OuterStep, converged: bool) -> Self {
+        let d = step.derivatives.as_ref();
+        Self {
+            converged,
+            beta_ave_deg: step.beta_ave.to_degrees(),
+            pbar_ave: d.map(|_| step.pbar_ave),
+            Cl_beta: step.cl_beta,
+            Cl_p0: d.map(|d| d.cl_p0),
+            Cl_pbeta: d.map(|d| d.cl_pbeta),
+            Cl_pp: d.map(|d| d.cl_pp),
+        }
+    }
 }
 
 /// The zero-amplitude derivatives of one point (null where the point failed).
@@ -67,18 +85,8 @@ pub struct SweepRecord {
     pub linear: LinearRecord,
 }
 
-/// The method the solver uses for a case: Eq. 9 in closed form needs a symmetric cycle (C_l0 = 0)
-/// and the paper's kinematics; otherwise the 1-DOF cycle comes from quadrature averaging.
-pub(crate) fn method_label(dof: Dof, method: Method, kinematics: Kinematics, cl0: f64) -> &'static str {
-    match (dof, method) {
-        (Dof::One, _) if cl0 == 0.0 && kinematics == Kinematics::Paper => "closed-form",
-        (Dof::One, _) => "averaging",
-        (Dof::Three, Method::Paper) => "paper",
-        (Dof::Three, Method::HarmonicBalance) => "harmonic-balance",
-    }
-}
-
-fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> SweepRecord {
+fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint) -> SweepRecord {
+    let alpha_deg = deg(p.alpha);
     let o = &case.spec.options.outer;
     let three = o.dof == Dof::Three;
     let dof = if three { 3 } else { 1 };
@@ -136,18 +144,22 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> 
             (
                 rec,
                 Some(DerivativeRecord {
+                    converged: true,
                     beta_ave_deg: beta_ave.to_degrees(),
-                    pbar_ave: *pbar_ave,
+                    pbar_ave: Some(*pbar_ave),
                     Cl_beta: d.cl_beta,
-                    Cl_p0: d.cl_p0,
-                    Cl_pbeta: d.cl_pbeta,
-                    Cl_pp: d.cl_pp,
+                    Cl_p0: Some(d.cl_p0),
+                    Cl_pbeta: Some(d.cl_pbeta),
+                    Cl_pp: Some(d.cl_pp),
                 }),
             )
         }
         other => {
+            let last = iteration.history.last();
             let reason = match other {
-                OuterOutcome::NoLimitCycle { reason, iteration } => format!("{reason} (outer iteration {iteration})"),
+                OuterOutcome::NoLimitCycle { reason, iteration: k } => iteration
+                    .no_cycle_explanation(p.linear.as_ref().map(|l| l.cl_beta))
+                    .unwrap_or_else(|| format!("{reason} (outer iteration {k})")),
                 OuterOutcome::NotConverged { iterations, residual } => format!(
                     "outer iteration not converged after {iterations} iterations (last |delta beta_ave| = {residual:.3e} rad)"
                 ),
@@ -161,7 +173,7 @@ fn record(case: &SweepCase, r: &SweepResult, p: &AlphaPoint, alpha_deg: f64) -> 
                     reason,
                     origin_stable,
                 ),
-                None,
+                last.map(|step| DerivativeRecord::at_step(step, false)),
             )
         }
     };
@@ -246,40 +258,22 @@ struct ResultsFile<'a> {
 struct MissingDetail {
     configuration: String,
     alpha_deg: f64,
-    reason: &'static str,
+    reason: String,
 }
 
-/// The requested detail α of each series that has no detail: no converged limit cycle there, or
-/// no swept α within the match tolerance.
+/// The requested detail α of each configuration that has no detail, and why.
 fn missing_details(case: &SweepCase, r: &SweepResult) -> Vec<MissingDetail> {
     let wingrock_sweep::DetailSelection::Alphas(list) = &case.spec.options.details else {
         return Vec::new();
     };
-    let mut out = Vec::new();
-    for (k, conf) in r.configurations.iter().enumerate() {
-        for &a in list {
-            let done = r
-                .details
-                .iter()
-                .any(|d| d.configuration == k && (d.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
-            if !done {
-                let swept = r
-                    .points
-                    .iter()
-                    .any(|p| p.configuration == k && (p.alpha - a).abs() <= wingrock_sweep::ALPHA_MATCH);
-                out.push(MissingDetail {
-                    configuration: conf.name.clone(),
-                    alpha_deg: a.to_degrees(),
-                    reason: if swept {
-                        "no converged limit cycle at this alpha, so no loop, history or phase plot"
-                    } else {
-                        "this alpha is not among the swept ones"
-                    },
-                });
-            }
-        }
-    }
-    out
+    r.missing_details(list)
+        .into_iter()
+        .map(|m| MissingDetail {
+            configuration: r.configurations[m.configuration].name.clone(),
+            alpha_deg: m.alpha.to_degrees(),
+            reason: m.reason.to_string(),
+        })
+        .collect()
 }
 
 #[derive(Serialize)]
@@ -352,11 +346,11 @@ fn csv_text(records: &[SweepRecord]) -> Result<String, String> {
             r.iterations.to_string(),
             flag(p.origin_stable),
             num(d.map(|d| d.beta_ave_deg)),
-            num(d.map(|d| d.pbar_ave)),
+            num(d.and_then(|d| d.pbar_ave)),
             num(d.map(|d| d.Cl_beta)),
-            num(d.map(|d| d.Cl_p0)),
-            num(d.map(|d| d.Cl_pbeta)),
-            num(d.map(|d| d.Cl_pp)),
+            num(d.and_then(|d| d.Cl_p0)),
+            num(d.and_then(|d| d.Cl_pbeta)),
+            num(d.and_then(|d| d.Cl_pp)),
             num(r.linear.Cl_beta),
             num(r.linear.Cl_p),
             p.reason.clone().unwrap_or_default(),
@@ -390,6 +384,7 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
         header.splice(0..0, ["configuration", "flight"]);
     }
     header.extend(["A deg", "P s", "stable", "iter", "note"]);
+    let mut notes = Vec::new();
     let rows: Vec<Vec<String>> = records
         .iter()
         .map(|rec| {
@@ -407,16 +402,18 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
                     .map_or("-".into(), |s| if s { "yes".into() } else { "no".into() }),
             );
             row.push(rec.iterations.to_string());
-            row.push(match (&p.reason, p.stable) {
+            let note = match (&p.reason, p.stable) {
                 (Some(reason), _) if p.status == "error" => format!("error: {reason}"),
                 (Some(reason), _) => reason.clone(),
                 (None, Some(true)) => "stable limit cycle (wing rock)".into(),
                 (None, _) => "unstable cycle (a threshold)".into(),
-            });
+            };
+            row.push(footnote(&mut notes, note));
             row
         })
         .collect();
     out.push_str(&table(&header, &rows));
+    out.push_str(&footnotes(&notes));
     out.push('\n');
     out.push_str("summary\n");
     let rows: Vec<Vec<String>> = r
@@ -449,19 +446,26 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
             ]
         })
         .collect();
-    out.push_str(&table(
-        &[
-            "configuration",
-            "flight",
-            "onset alpha deg",
-            "max A deg",
-            "at alpha deg",
-            "P s",
-            "wing rock alpha deg",
-            "cycle/none/unconv.",
-        ],
-        &rows,
-    ));
+    let header = [
+        "configuration",
+        "flight",
+        "onset alpha deg",
+        "max A deg",
+        "at alpha deg",
+        "P s",
+        "wing rock alpha deg",
+        "cycle/none/unconv.",
+    ];
+    match rows.as_slice() {
+        // One series: its names are in the title line already, and a table row with them
+        // would be wider than a terminal; one line per quantity instead.
+        [row] => {
+            for (h, v) in header.iter().zip(row).skip(2) {
+                out.push_str(&format!("  {h:<20} {v}\n"));
+            }
+        }
+        _ => out.push_str(&table(&header, &rows)),
+    }
     for s in &r.series {
         if s.counts.failed > 0 {
             out.push_str(&format!(
@@ -488,13 +492,7 @@ fn reading_name(r: Reading) -> &'static str {
 
 /// `wingrock sweep`.
 pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
-    let text = crate::case::read_case_text(path).map_err(|e| e.to_string())?;
-    let stem = path
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    let case =
-        crate::avl_case::with_case_dir(path, || parse(&text, &stem)).map_err(|e| format!("{}: {e}", path.display()))?;
+    let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
         check_out_dir(dir)?;
     }
@@ -535,13 +533,7 @@ pub(crate) fn finish(
     json: bool,
     csv_out: bool,
 ) -> Result<Report, String> {
-    let na = case.alphas_deg.len();
-    let records: Vec<SweepRecord> = result
-        .points
-        .iter()
-        .enumerate()
-        .map(|(k, p)| record(case, result, p, case.alphas_deg[k % na]))
-        .collect();
+    let records: Vec<SweepRecord> = result.points.iter().map(|p| record(case, result, p)).collect();
     let mut report = Report {
         points: records.len(),
         failed: records.iter().filter(|r| r.predict.status == "error").count(),
@@ -610,10 +602,7 @@ fn write_outputs(dir: &Path, case: &SweepCase, r: &SweepResult, records: &[Sweep
     let o = &case.spec.options.outer;
     let file = ResultsFile {
         case: &case.name,
-        aero: match case.aero {
-            AeroKind::Geometry => "geometry",
-            AeroKind::Derivatives => "derivatives",
-        },
+        aero: case.aero.name(),
         dof: dof_number(case),
         method: method_label(o.dof, o.method, o.kinematics, 0.0),
         reading: match o.reading {
@@ -677,6 +666,9 @@ fn series_label(r: &SweepResult, s: &Series) -> String {
     }
 }
 
+/// The note of an A(α) or P(α) frame without a point.
+const NO_CYCLE: &str = "no stable limit cycle at any swept alpha (the reasons are in results.csv)";
+
 /// The SVG files: (file name, document).
 fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<Vec<(String, String)>, String> {
     let mut files = Vec::new();
@@ -713,6 +705,16 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         })
     };
 
+    // The plotted configurations and flights, not only the base case's name.
+    let subtitle = match (r.configurations.as_slice(), r.flights.as_slice()) {
+        ([c], [f]) => format!("{} ({}, {})", c.name, f.name, c.aero),
+        (cs, fs) => format!(
+            "{}: {} configuration(s), {} flight condition(s), one curve each (legend)",
+            case.name,
+            cs.len(),
+            fs.len()
+        ),
+    };
     // The Monte Carlo band of an [uncertainty] table: the 5 % and 95 % quantiles, dashed in the
     // colour of their series.
     let band = |which: &dyn Fn(&crate::output::UncertaintyRecord) -> [Option<f64>; 2]| -> Vec<Curve> {
@@ -743,8 +745,9 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                 y_label: "roll amplitude A, deg",
                 y_zero: true,
                 x_zero: false,
-                subtitle: &case.name,
+                subtitle: &subtitle,
                 headroom: 0.15,
+                empty_note: NO_CYCLE,
             },
             &curves,
         )?,
@@ -763,8 +766,9 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                 y_label: "period P, s",
                 y_zero: true,
                 x_zero: false,
-                subtitle: &case.name,
+                subtitle: &subtitle,
                 headroom: 0.15,
+                empty_note: NO_CYCLE,
             },
             &curves,
         )?,
@@ -790,18 +794,13 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         let curves = vec![
             curve(
                 "Cl_beta at beta_ave",
-                &|r| r.derivatives.as_ref().map(|d| d.Cl_beta),
+                &|r| converged(r).map(|d| d.Cl_beta),
                 Stroke::Solid,
                 0,
             ),
-            curve("Cl_p0", &|r| r.derivatives.as_ref().map(|d| d.Cl_p0), Stroke::Solid, 1),
-            curve(
-                "Cl_pbeta",
-                &|r| r.derivatives.as_ref().map(|d| d.Cl_pbeta),
-                Stroke::Solid,
-                2,
-            ),
-            curve("Cl_pp", &|r| r.derivatives.as_ref().map(|d| d.Cl_pp), Stroke::Solid, 3),
+            curve("Cl_p0", &|r| converged(r).and_then(|d| d.Cl_p0), Stroke::Solid, 1),
+            curve("Cl_pbeta", &|r| converged(r).and_then(|d| d.Cl_pbeta), Stroke::Solid, 2),
+            curve("Cl_pp", &|r| converged(r).and_then(|d| d.Cl_pp), Stroke::Solid, 3),
             curve("Cl_beta at beta = 0", &|r| r.linear.Cl_beta, Stroke::Dashed, 0),
             curve(
                 "Cl_p at zero rate (onset indicator)",
@@ -826,6 +825,7 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
                     x_zero: false,
                     subtitle: &format!("{} ({}, {})", conf.name, r.flights[0].name, conf.aero),
                     headroom: 0.45,
+                    empty_note: "",
                 },
                 &curves,
             )?,
@@ -835,6 +835,11 @@ fn plots(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> Result<V
         files.extend(detail_plots(case, r, d)?);
     }
     Ok(files)
+}
+
+/// The derivatives of a converged point (the solid curves are at the converged condition).
+fn converged(r: &SweepRecord) -> Option<&DerivativeRecord> {
+    r.derivatives.as_ref().filter(|d| d.converged)
 }
 
 /// Sort by x and keep the gaps (a `None` stays between its neighbours in input order; the sweep's
@@ -918,6 +923,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: true,
                 subtitle: &who,
                 headroom: 0.3,
+                empty_note: "",
             },
             &curves,
         )?,
@@ -958,6 +964,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: false,
                 subtitle: &who,
                 headroom: 0.15,
+                empty_note: "",
             },
             &curves,
         )?,
@@ -1008,6 +1015,7 @@ fn detail_plots(case: &SweepCase, r: &SweepResult, d: &CycleDetail) -> Result<Ve
                 x_zero: true,
                 subtitle: &who,
                 headroom: 0.3,
+                empty_note: "",
             },
             &curves,
         )?,

@@ -6,6 +6,7 @@ mod bad_input;
 mod continuation;
 mod derivatives;
 mod help;
+mod new_user;
 mod predict;
 mod reliability;
 mod shard;

@@ -37,7 +37,10 @@ pub use detail::{AverageEllipse, CycleDetail, TimeHistory, cycle_detail};
 pub use error::SweepError;
 pub use oracle::{AeroSource, PotentialFlow, SharedModel};
 pub use progress::{Progress, Silent};
-pub use results::{AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, Series, SweepResult, Timing};
+pub use results::{
+    AlphaPoint, ConfigurationInfo, Counts, MaxAmplitude, MissingDetail, MissingDetailReason, Series, SweepResult,
+    Timing,
+};
 pub use run::run;
 pub use shard::{Shard, ShardOnset, ShardPoint, ShardResult, merge, run_shard};
 pub use spec::{

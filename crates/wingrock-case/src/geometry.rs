@@ -1,112 +1,53 @@
-//! The `[geometry]` and `[lattice]` tables of a case file: a planform for the vortex-lattice
-//! model (README "Case files", docs/aero-model.md). Shared by `wingrock derivatives` and
-//! `wingrock sweep`. Degrees exist only here; the library gets radians.
+//! `[geometry]` and `[lattice]`: a planform, its reference values and the vortex lattice
+//! (docs/aero-model.md). Shared by every view that builds a lattice. Degrees come in; the
+//! library gets radians.
 
-use serde::Deserialize;
+use crate::error::CaseError;
+use crate::schema::{GeometryTable, LatticeTable};
+use crate::values::{angle_deg, need};
+use std::cell::RefCell;
+use std::rc::Rc;
 use wingrock_aero::{
     Fin, Geometry, LatticeSpec, MomentReference, ReferenceOverrides, Spacing, Wake, Wing,
     geometry::le_sweep_from_quarter_chord,
 };
 
-#[derive(Debug, Default, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawGeometry {
-    /// An AVL geometry file, relative to the case file (docs/avl.md); excludes every other key.
-    avl: Option<String>,
-    planform: Option<String>,
-    root_chord: Option<f64>,
-    sweep_deg: Option<f64>,
-    span: Option<f64>,
-    aspect_ratio: Option<f64>,
-    taper: Option<f64>,
-    te_sweep_deg: Option<f64>,
-    quarter_chord_sweep_deg: Option<f64>,
-    inner_sweep_deg: Option<f64>,
-    outer_sweep_deg: Option<f64>,
-    break_span: Option<f64>,
-    // Lists, not `[f64; 2]`: serde's fixed arrays ignore extra elements (issue 13:
-    // `[x, y, 3.0]` was accepted); `xy_points` checks the length and names the point.
-    leading_edge: Option<Vec<Vec<f64>>>,
-    trailing_edge: Option<Vec<Vec<f64>>>,
-    incidence_deg: Option<f64>,
-    moment_ref_x: Option<f64>,
-    moment_ref_z: Option<f64>,
-    ref_area: Option<f64>,
-    ref_span: Option<f64>,
-    ref_chord: Option<f64>,
-    fin: Option<RawFin>,
+/// The lattice of a `[geometry]` case without `[lattice]` (the steady vortex lattice of
+/// `sweep`, `derivatives` and `aero`): 40 × 24 per semispan, uniform spanwise and cosine
+/// chordwise (the fixtures' lattice; docs/validation.md shows its convergence).
+pub fn default_lattice() -> LatticeSpec {
+    LatticeSpec::new(40, 24, Spacing::Uniform).with_spacing(Spacing::Uniform, Spacing::Cosine)
 }
 
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawFin {
-    root_chord: Option<f64>,
-    tip_chord: Option<f64>,
-    sweep_deg: Option<f64>,
-    height: Option<f64>,
-    x: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RawLattice {
-    n_span: Option<i64>,
-    n_chord: Option<i64>,
-    spacing: Option<String>,
-    span_spacing: Option<String>,
-    chord_spacing: Option<String>,
-    /// AVL's chordwise spacing parameter (docs/avl.md), instead of `chord_spacing`.
-    cspace: Option<f64>,
-    /// AVL's spanwise spacing parameter, instead of `span_spacing`.
-    sspace: Option<f64>,
-    fin_n_span: Option<i64>,
-    fin_n_chord: Option<i64>,
-    wake_angle_deg: Option<f64>,
-}
-
-pub(crate) fn need(field: &str, v: Option<f64>, what: &str) -> Result<f64, String> {
-    match v {
-        None => Err(format!("missing key {field}: expected {what}")),
-        Some(x) if x.is_finite() => Ok(x),
-        Some(x) => Err(format!("invalid {field} = {}: expected {what}", crate::case::num(x))),
-    }
-}
-
-pub(crate) fn count(field: &str, v: Option<i64>) -> Result<Option<usize>, String> {
+pub(crate) fn count(field: &str, v: Option<i64>) -> Result<Option<usize>, CaseError> {
     match v {
         None => Ok(None),
         Some(n) if n >= 1 => usize::try_from(n)
             .map(Some)
-            .map_err(|_| format!("invalid {field} = {n}")),
-        Some(n) => Err(format!("invalid {field} = {n}: expected a whole number >= 1")),
+            .map_err(|_| CaseError::invalid(field, n, "a whole number >= 1 that fits in memory")),
+        Some(n) => Err(CaseError::invalid(field, n, "a whole number >= 1")),
     }
 }
 
-pub(crate) fn spacing(field: &str, v: Option<&str>) -> Result<Option<Spacing>, String> {
-    match v {
-        None => Ok(None),
-        Some("uniform") => Ok(Some(Spacing::Uniform)),
-        Some("cosine") => Ok(Some(Spacing::Cosine)),
-        Some(s) => Err(format!("invalid {field} = \"{s}\": expected \"uniform\" or \"cosine\"")),
-    }
-}
-
-pub(crate) fn angle_deg(field: &str, v: f64) -> Result<f64, String> {
-    if v.is_finite() && v.abs() < 90.0 {
-        Ok(v)
-    } else {
-        Err(format!(
-            "invalid {field} = {}: expected an angle in (-90, 90) deg",
-            crate::case::num(v)
-        ))
-    }
+fn spacing(field: &str, v: Option<&str>) -> Result<Option<Spacing>, CaseError> {
+    v.map(|s| {
+        crate::values::choice(
+            field,
+            Some(s),
+            &[("uniform", Spacing::Uniform), ("cosine", Spacing::Cosine)],
+        )
+    })
+    .transpose()
 }
 
 /// Build the wing from the planform keys, rejecting keys the planform does not use.
-fn wing(g: &RawGeometry) -> Result<Wing, String> {
-    let planform = g.planform.as_deref().ok_or(
-        "missing key geometry.planform: expected \"delta\", \"cropped_delta\", \"arrow\", \"diamond\", \"double_delta\", \"trapezoid\" or \"polygon\"",
-    )?;
+fn wing(g: &GeometryTable) -> Result<Wing, CaseError> {
+    const PLANFORMS: &str =
+        "\"delta\", \"cropped_delta\", \"arrow\", \"diamond\", \"double_delta\", \"trapezoid\" or \"polygon\"";
+    let planform = g
+        .planform
+        .as_deref()
+        .ok_or_else(|| CaseError::missing("geometry.planform", PLANFORMS))?;
     let given: [(&str, bool); 12] = [
         ("root_chord", g.root_chord.is_some()),
         ("sweep_deg", g.sweep_deg.is_some()),
@@ -136,18 +77,21 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
         ],
         "polygon" => &["leading_edge", "trailing_edge"],
         other => {
-            return Err(format!(
-                "invalid geometry.planform = \"{other}\": expected \"delta\", \"cropped_delta\", \"arrow\", \"diamond\", \"double_delta\", \"trapezoid\" or \"polygon\""
+            return Err(CaseError::invalid(
+                "geometry.planform",
+                format!("\"{other}\""),
+                PLANFORMS,
             ));
         }
     };
     if let Some((key, _)) = given.iter().find(|(k, present)| *present && !used.contains(k)) {
-        return Err(format!(
-            "key geometry.{key} is not used by planform = \"{planform}\": expected only {}",
-            used.join(", ")
+        return Err(CaseError::not_used(
+            format!("geometry.{key}"),
+            format!("by planform = \"{planform}\""),
+            format!("only {}", used.join(", ")),
         ));
     }
-    let exactly_one = |keys: &[(&str, Option<f64>)]| -> Result<(usize, f64), String> {
+    let exactly_one = |keys: &[(&str, Option<f64>)]| -> Result<(usize, f64), CaseError> {
         let present: Vec<(usize, f64)> = keys
             .iter()
             .enumerate()
@@ -156,18 +100,21 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
         let names: Vec<String> = keys.iter().map(|(k, _)| format!("geometry.{k}")).collect();
         match present.as_slice() {
             [one] => Ok(*one),
-            [] => Err(format!("planform \"{planform}\" needs one of {}", names.join(", "))),
-            _ => Err(format!(
-                "planform \"{planform}\" takes only one of {}",
-                names.join(", ")
+            [] => Err(CaseError::missing(
+                format!("one of {}", names.join(", ")),
+                format!("a size for planform \"{planform}\""),
+            )),
+            _ => Err(CaseError::conflict(
+                format!("more than one of {}", names.join(", ")),
+                format!("only one for planform \"{planform}\""),
             )),
         }
     };
-    let rad = |field: &str, v: Option<f64>| -> Result<f64, String> {
+    let rad = |field: &str, v: Option<f64>| -> Result<f64, CaseError> {
         Ok(angle_deg(field, need(field, v, "an angle in deg")?)?.to_radians())
     };
     let chord = || need("geometry.root_chord", g.root_chord, "a length > 0");
-    let e = |err: wingrock_aero::AeroError| format!("geometry: {err}");
+    let e = CaseError::Geometry;
     let w = match planform {
         "delta" => {
             let c = chord()?;
@@ -232,14 +179,12 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
             Wing::trapezoid(span, c, taper, le).map_err(e)?
         }
         _ => {
-            let le = g
-                .leading_edge
-                .as_deref()
-                .ok_or("missing key geometry.leading_edge: expected a list of [x, y] points from root to tip")?;
-            let te = g
-                .trailing_edge
-                .as_deref()
-                .ok_or("missing key geometry.trailing_edge: expected a list of [x, y] points from root to tip")?;
+            let le = g.leading_edge.as_deref().ok_or_else(|| {
+                CaseError::missing("geometry.leading_edge", "a list of [x, y] points from root to tip")
+            })?;
+            let te = g.trailing_edge.as_deref().ok_or_else(|| {
+                CaseError::missing("geometry.trailing_edge", "a list of [x, y] points from root to tip")
+            })?;
             let (le, te) = (
                 xy_points("geometry.leading_edge", le)?,
                 xy_points("geometry.trailing_edge", te)?,
@@ -257,13 +202,15 @@ fn wing(g: &RawGeometry) -> Result<Wing, String> {
 
 /// The geometry of `[geometry]`, with the reference overrides of `[reference]` (either table may
 /// give the area and span, not both).
-pub fn build_geometry(
-    g: &RawGeometry,
+pub(crate) fn build_geometry(
+    g: &GeometryTable,
     reference_area: Option<f64>,
     reference_span: Option<f64>,
-) -> Result<Geometry, String> {
+) -> Result<Geometry, CaseError> {
     if g.avl.is_some() {
-        return Err("key geometry.avl is not supported by this command: expected a planform".into());
+        return Err(CaseError::Avl(
+            "key geometry.avl is not supported by this command: expected a planform".into(),
+        ));
     }
     let w = wing(g)?;
     let fin = match &g.fin {
@@ -280,7 +227,7 @@ pub fn build_geometry(
                 need("geometry.fin.height", f.height, "a length > 0")?,
                 need("geometry.fin.x", f.x, "the root leading-edge station from the apex")?,
             )
-            .map_err(|e| format!("geometry: {e}"))?,
+            .map_err(CaseError::Geometry)?,
         ),
     };
     let moment = MomentReference::new(
@@ -295,9 +242,12 @@ pub fn build_geometry(
             Some(z) => need("geometry.moment_ref_z", Some(z), "a finite number")?,
         },
     )
-    .map_err(|e| format!("geometry: {e}"))?;
+    .map_err(CaseError::Geometry)?;
     let either = |a: Option<f64>, an: &str, b: Option<f64>, bn: &str| match (a, b) {
-        (Some(_), Some(_)) => Err(format!("{an} and {bn} both given: expected one reference value")),
+        (Some(_), Some(_)) => Err(CaseError::conflict(
+            format!("both {an} and {bn}"),
+            "one reference value",
+        )),
         (x, y) => Ok(x.or(y)),
     };
     let overrides = ReferenceOverrides {
@@ -305,10 +255,10 @@ pub fn build_geometry(
         span: either(g.ref_span, "geometry.ref_span", reference_span, "reference.span")?,
         chord: g.ref_chord,
     };
-    Geometry::new(w, fin, moment, overrides).map_err(|e| format!("geometry: {e}"))
+    Geometry::new(w, fin, moment, overrides).map_err(CaseError::Geometry)
 }
 
-impl RawGeometry {
+impl GeometryTable {
     /// The other keys given beside `avl`.
     pub(crate) fn keys_beside_avl(&self) -> Vec<&'static str> {
         let given = [
@@ -337,22 +287,59 @@ impl RawGeometry {
     }
 }
 
+/// What `geometry.avl = "FILE"` resolves to: the file's geometry, lattice and wake.
+pub type AvlGeometry = (Geometry, LatticeSpec, Wake);
+
+/// Reads and maps the AVL file named by `geometry.avl` (the caller's: this crate reads no
+/// files). The error is one line naming the file.
+pub type AvlLoader = dyn Fn(&str) -> Result<AvlGeometry, String>;
+
+thread_local! {
+    // The views take text only; the caller that reads a case file installs the loader (relative
+    // to the case file's directory) around the parse instead of threading it through every view.
+    static AVL_LOADER: RefCell<Option<Rc<AvlLoader>>> = const { RefCell::new(None) };
+}
+
+/// Run `f` (a case parse) with `loader` resolving `geometry.avl`.
+pub fn with_avl_loader<T>(loader: Rc<AvlLoader>, f: impl FnOnce() -> T) -> T {
+    let old = AVL_LOADER.with(|l| l.replace(Some(loader)));
+    let out = f();
+    AVL_LOADER.with(|l| *l.borrow_mut() = old);
+    out
+}
+
 /// The geometry, lattice and wake of `[geometry]` and `[lattice]` (or of `geometry.avl`);
 /// `default` is the lattice when `[lattice]` is absent.
-pub fn geometry_and_lattice(
-    g: &RawGeometry,
-    lattice: Option<&RawLattice>,
+pub(crate) fn geometry_and_lattice(
+    g: &GeometryTable,
+    lattice: Option<&LatticeTable>,
     reference_area: Option<f64>,
     reference_span: Option<f64>,
     default: LatticeSpec,
-) -> Result<(Geometry, LatticeSpec, Wake), String> {
-    if g.avl.is_some() {
-        return crate::avl_case::case_geometry(
-            g.avl.as_deref().unwrap_or_default(),
-            &g.keys_beside_avl(),
-            lattice.is_some(),
-            reference_area.or(reference_span).is_some(),
-        );
+) -> Result<AvlGeometry, CaseError> {
+    if let Some(file) = &g.avl {
+        if let Some(k) = g.keys_beside_avl().first() {
+            return Err(CaseError::Avl(format!(
+                "key geometry.{k} given beside geometry.avl: expected the AVL file alone to define the geometry"
+            )));
+        }
+        if lattice.is_some() {
+            return Err(CaseError::Avl(
+                "table [lattice] given beside geometry.avl: expected the AVL file to define the lattice (Nchord Cspace Nspan Sspace)"
+                    .into(),
+            ));
+        }
+        if reference_area.or(reference_span).is_some() {
+            return Err(CaseError::Avl(
+                "[reference] area or span given beside geometry.avl: expected the AVL file's Sref, Bref".into(),
+            ));
+        }
+        let loader = AVL_LOADER.with(|l| l.borrow().clone()).ok_or_else(|| {
+            CaseError::Avl(format!(
+                "geometry.avl = \"{file}\": expected a case read from a file (the AVL file is relative to it)"
+            ))
+        })?;
+        return loader(file).map_err(CaseError::Avl);
     }
     let geometry = build_geometry(g, reference_area, reference_span)?;
     let (spec, wake) = match lattice {
@@ -363,11 +350,13 @@ pub fn geometry_and_lattice(
 }
 
 /// The lattice and wake of `[lattice]`.
-pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
+pub(crate) fn build_lattice(l: &LatticeTable) -> Result<(LatticeSpec, Wake), CaseError> {
     let both = spacing("lattice.spacing", l.spacing.as_deref())?.unwrap_or(Spacing::Uniform);
     let mut spec = LatticeSpec::new(
-        count("lattice.n_span", l.n_span)?.ok_or("missing key lattice.n_span: expected strips per semispan (>= 1)")?,
-        count("lattice.n_chord", l.n_chord)?.ok_or("missing key lattice.n_chord: expected chordwise panels (>= 1)")?,
+        count("lattice.n_span", l.n_span)?
+            .ok_or_else(|| CaseError::missing("lattice.n_span", "strips per semispan (>= 1)"))?,
+        count("lattice.n_chord", l.n_chord)?
+            .ok_or_else(|| CaseError::missing("lattice.n_chord", "chordwise panels (>= 1)"))?,
         both,
     );
     spec.span_spacing = spacing("lattice.span_spacing", l.span_spacing.as_deref())?.unwrap_or(both);
@@ -381,14 +370,16 @@ pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
             || (name == "chord_spacing" && l.chord_spacing.is_some())
             || (name == "span_spacing" && l.span_spacing.is_some())
         {
-            return Err(format!(
-                "{key} and lattice.{name} (or lattice.spacing) both given: expected one spacing"
+            return Err(CaseError::conflict(
+                format!("{key} and lattice.{name} (or lattice.spacing) both"),
+                "one spacing",
             ));
         }
         if !(p.is_finite() && p.abs() <= 3.0) {
-            return Err(format!(
-                "invalid {key} = {}: expected an AVL spacing parameter in [-3, 3] (0 equal, 1 cosine, 2 sine, -2 -sine)",
-                crate::case::num(p)
+            return Err(CaseError::invalid_number(
+                key,
+                p,
+                "an AVL spacing parameter in [-3, 3] (0 equal, 1 cosine, 2 sine, -2 -sine)",
             ));
         }
         *target = Spacing::Avl(p);
@@ -406,15 +397,16 @@ pub fn build_lattice(l: &RawLattice) -> Result<(LatticeSpec, Wake), String> {
 }
 
 /// `[[x, y], ...]` with exactly two numbers per point.
-fn xy_points(field: &str, points: &[Vec<f64>]) -> Result<Vec<[f64; 2]>, String> {
+fn xy_points(field: &str, points: &[Vec<f64>]) -> Result<Vec<[f64; 2]>, CaseError> {
     points
         .iter()
         .enumerate()
         .map(|(i, p)| match p.as_slice() {
             &[x, y] => Ok([x, y]),
-            other => Err(format!(
-                "invalid {field}[{i}]: {} element(s): expected a point [x, y] of exactly two numbers",
-                other.len()
+            other => Err(CaseError::invalid(
+                format!("{field}[{i}]"),
+                format!("a point of {} element(s)", other.len()),
+                "a point [x, y] of exactly two numbers",
             )),
         })
         .collect()
