@@ -44,6 +44,9 @@ struct Row {
     theory_stable: Option<bool>,
     /// Why no theory cycle is given.
     theory_note: Option<String>,
+    /// The lattice's reference area and span in the case's units (for the written table).
+    reference_area: f64,
+    reference_span: f64,
 }
 
 #[derive(Debug, Serialize, Deserialize)]
@@ -123,7 +126,7 @@ pub fn identify(
         let p = dir.join("identified.json");
         std::fs::write(&p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
         let p = dir.join("identified.toml");
-        let t = table_case(&raw, &rows, &key, case, &text)?;
+        let t = table_case(&raw, &rows, &key, case)?;
         std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     if from_cache {
@@ -185,7 +188,8 @@ fn one_alpha(text: &str, alpha_deg: f64, k0: f64) -> Result<Row, String> {
     let id: IdentifiedDerivatives = l
         .identify(&design(k0), CYCLES)
         .map_err(|e| format!("identify at alpha {alpha_deg} deg: {e}"))?;
-    let (_, b_ref, _) = l.lattice().reference();
+    let (s_ref, b_ref, _) = l.lattice().reference();
+    let c_r = l.lattice().root_chord();
     let time_unit_s = setup.time_unit_s;
     let (mut amp, mut per, mut stable, mut note) = (None, None, None, None);
     match (&setup.motion, rig) {
@@ -214,17 +218,18 @@ fn one_alpha(text: &str, alpha_deg: f64, k0: f64) -> Result<Row, String> {
         theory_period_s: per,
         theory_stable: stable,
         theory_note: note,
+        reference_area: s_ref * c_r * c_r,
+        reference_span: b_ref * c_r,
     })
 }
 
 /// The identified table as a case for `wingrock predict` and `wingrock sweep` (the user-data
 /// derivative-table path), with the rig of the source case.
-fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path, text: &str) -> Result<String, String> {
+fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path) -> Result<String, String> {
     let mut rows: Vec<&Row> = rows.iter().collect();
     rows.sort_by(|a, b| a.alpha_deg.total_cmp(&b.alpha_deg));
-    let first = crate::case::with_case_dir(case, || parse(text, Some("impulsive"), Some(rows[0].alpha_deg)))?;
-    let (s_ref, b_ref, _) = first.lattice.lattice().reference();
-    let c_r = first.lattice.lattice().root_chord();
+    // the reference values come with the identified rows: no lattice is built again for them
+    let (area, span) = (rows[0].reference_area, rows[0].reference_span);
     let list = |f: &dyn Fn(&Row) -> f64| {
         format!(
             "[{}]",
@@ -257,12 +262,7 @@ fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path, text: 
             );
         }
     }
-    let _ = writeln!(
-        s,
-        "[reference]\narea = {:e}\nspan = {:e}",
-        s_ref * c_r * c_r,
-        b_ref * c_r
-    );
+    let _ = writeln!(s, "[reference]\narea = {:e}\nspan = {:e}", area, span);
     if let Some(ixx) = raw.ixx {
         let _ = writeln!(s, "[mass]\nIxx = {ixx:e}");
     }
