@@ -124,9 +124,14 @@ proptest! {
         }
         let symmetric = Eq5Roll { l0: 0.0, ..m };
         let s = limit_cycles(&symmetric, FRAC_PI_2).unwrap();
-        let sm = limit_cycles(&Mirror(symmetric), FRAC_PI_2).unwrap();
-        prop_assert!(rel(s[0].amplitude, sm[0].amplitude) < 1e-12);
-        prop_assert!(sm[0].phi_mean.abs() < 1e-14);
+                let sm = limit_cycles(&Mirror(symmetric), FRAC_PI_2).unwrap();
+        // removing the offset may remove the cycle (a committed regression has none at l0 = 0):
+        // the mirror must then have none either, and otherwise the same one
+        prop_assert_eq!(s.len(), sm.len());
+        if let (Some(s0), Some(sm0)) = (s.first(), sm.first()) {
+            prop_assert!(rel(s0.amplitude, sm0.amplitude) < 1e-12);
+            prop_assert!(sm0.phi_mean.abs() < 1e-14);
+        }
     }
 }
 
