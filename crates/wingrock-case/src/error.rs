@@ -161,6 +161,32 @@ impl CaseError {
         }
     }
 
+    /// The dotted case key (or command-line flag) this error names, when it names exactly one:
+    /// the key of a missing, invalid, unknown or misplaced value, the table of a missing table,
+    /// the key a TOML error points at, the key inside a configuration patch. `None` for errors
+    /// about several keys at once (conflicts, derived quantities) or about a file or geometry.
+    /// Inside a part of the case the key is joined to the part's path
+    /// (`sweep.configuration[2].geometry.sweep_deg`).
+    pub fn key(&self) -> Option<String> {
+        match self {
+            Self::Toml(t) => t.key.clone(),
+            Self::MissingKey { key, .. }
+            | Self::Invalid { key, .. }
+            | Self::UnknownKey { key, .. }
+            | Self::NotUsedHere { key, .. } => Some(key.clone()),
+            Self::MissingTable { table, .. } => Some(table.clone()),
+            Self::Uncertainty(wingrock_sweep::SweepError::Uncertainty { field, .. }) => Some(field.clone()),
+            Self::In { at, source } => source.key().map(|k| format!("{at}.{k}")),
+            Self::Conflict { .. }
+            | Self::Range { .. }
+            | Self::Uncertainty(_)
+            | Self::Avl(_)
+            | Self::Geometry(_)
+            | Self::VortexLift(_)
+            | Self::Unsteady(_) => None,
+        }
+    }
+
     /// The same error with `note` appended to what was expected (`(required for model.dof = 3)`).
     pub(crate) fn expecting_also(self, note: &str) -> Self {
         match self {

@@ -7,7 +7,9 @@
 //! (stability axes), `CY`, `Cl`, `Cm`, `Cn` (body axes; `Cl` positive right wing down, `Cn` nose
 //! right), and `alpha_deg`, `beta_deg`, `pbar` ($pb/2V$), `rbar` ($rb/2V$), body-axis rates.
 
+use crate::case::CaseSource;
 use crate::derivatives::{angle_flag, build_oracle, load_case};
+use crate::failure::Failure;
 use serde_json::json;
 use std::path::Path;
 use wingrock_aero::FlightState;
@@ -15,7 +17,7 @@ use wingrock_aero::FlightState;
 /// Coefficients at one state; `json` selects the JSON object, otherwise a short table with the
 /// same numbers.
 pub fn aero(
-    path: &Path,
+    source: &CaseSource,
     alpha_deg: f64,
     beta_deg: f64,
     pbar: f64,
@@ -23,19 +25,20 @@ pub fn aero(
     potential: bool,
     json: bool,
     vtk: Option<&Path>,
-) -> Result<String, String> {
+) -> Result<String, Failure> {
     let alpha_deg = angle_flag("--alpha-deg", alpha_deg)?;
     let beta_deg = angle_flag("--beta-deg", beta_deg)?;
     for (name, v) in [("--pbar", pbar), ("--rbar", rbar)] {
         if !v.is_finite() || v.abs() >= 1.0 {
-            return Err(format!(
-                "invalid {name} = {v}: expected a nondimensional rate in (-1, 1)"
+            return Err(Failure::flag(
+                name,
+                format!("invalid {name} = {v}: expected a nondimensional rate in (-1, 1)"),
             ));
         }
     }
-    let case = load_case(path, &[alpha_deg], "aero")?;
+    let case = load_case(source, &[alpha_deg], "aero")?;
     let potential = potential || case.potential;
-    let oracle = build_oracle(&case, path, potential)?;
+    let oracle = build_oracle(&case, &source.label, potential)?;
     let state =
         FlightState::new(alpha_deg.to_radians(), beta_deg.to_radians(), pbar, 0.0, rbar).map_err(|e| e.to_string())?;
     let l = oracle.evaluate(&state).loads;

@@ -1,9 +1,10 @@
 //! The subcommands: read a case, call the library crates, format the result.
 
+use crate::case::CaseSource;
+use crate::failure::Failure;
 use crate::output::{
     CycleRecord, PredictRecord, RatioRecord, Report, SimulateRecord, fmt_opt, footnote, footnotes, num, table,
 };
-use std::path::Path;
 use std::time::Duration;
 use wingrock_case::{RollCase, check_alpha};
 use wingrock_dynamics::{
@@ -16,8 +17,8 @@ use wingrock_solver::{Dof, LimitCycle, Outcome, Prediction, method_label, predic
 struct Roll(RollCase);
 
 impl Roll {
-    fn read(path: &Path, command: &str) -> Result<Self, String> {
-        crate::case::load(path, |t, n| RollCase::parse(t, n, command), RollCase::notes).map(Self)
+    fn read(source: &CaseSource, command: &str) -> Result<Self, Failure> {
+        crate::case::load(source, |t, n| RollCase::parse(t, n, command), RollCase::notes).map(Self)
     }
 
     fn name(&self) -> &str {
@@ -201,8 +202,8 @@ impl PredictRecord {
 
 /// `wingrock predict`. A point that fails is a row with status "error" and its reason; the
 /// other points are computed regardless (issue 13).
-pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
-    let cf = Roll::read(path, "predict")?;
+pub fn predict(source: &CaseSource, json: bool) -> Result<Report, Failure> {
+    let cf = Roll::read(source, "predict")?;
     let alphas = cf.alphas_deg();
     let mut records = Vec::with_capacity(alphas.len());
     let mut report = Report {
@@ -217,7 +218,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
                 report.failed += 1;
                 report
                     .first_error
-                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
+                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", source.label));
                 records.push(PredictRecord::failed(alpha_deg, cf.dof_number(), method, e));
                 continue;
             }
@@ -243,7 +244,7 @@ pub fn predict(path: &Path, json: bool) -> Result<Report, String> {
                     wingrock_sweep::uncertainty::monte_carlo(&case, spec, &dc.predict_options())
                         .map_err(|e| e.to_string())
                 })
-                .map_err(|e| format!("{}: alpha = {alpha_deg} deg: [uncertainty]: {e}", path.display()))?;
+                .map_err(|e| format!("{}: alpha = {alpha_deg} deg: [uncertainty]: {e}", source.label))?;
             rec.uncertainty = Some(crate::output::UncertaintyRecord::from_band(&band));
         }
         records.push(rec);
@@ -382,51 +383,66 @@ pub struct SimulateLimits {
 
 /// `wingrock simulate`. A point that fails is a row with status "error" and its reason.
 pub fn simulate(
-    path: &Path,
+    source: &CaseSource,
     alpha_deg: Option<f64>,
     phi0_deg: f64,
     limits: SimulateLimits,
     json: bool,
-) -> Result<Report, String> {
-    let cf = Roll::read(path, "simulate")?;
+) -> Result<Report, Failure> {
+    let cf = Roll::read(source, "simulate")?;
     if !(phi0_deg.is_finite() && phi0_deg.abs() < 90.0 && phi0_deg != 0.0) {
-        return Err(format!(
-            "invalid --phi0-deg = {}: expected a nonzero bank angle in (-90, 90) deg",
-            num(phi0_deg)
+        return Err(Failure::flag(
+            "--phi0-deg",
+            format!(
+                "invalid --phi0-deg = {}: expected a nonzero bank angle in (-90, 90) deg",
+                num(phi0_deg)
+            ),
         ));
     }
     let mut opts = SimOptions::default();
     if let Some(n) = limits.cycles {
         if n == 0 {
-            return Err("invalid --cycles = 0: expected a positive number of cycles".into());
+            return Err(Failure::flag(
+                "--cycles",
+                "invalid --cycles = 0: expected a positive number of cycles",
+            ));
         }
         opts.max_cycles = n;
     }
     if let Some(n) = limits.max_steps {
         if n == 0 {
-            return Err("invalid --max-steps = 0: expected a positive number of integrator steps".into());
+            return Err(Failure::flag(
+                "--max-steps",
+                "invalid --max-steps = 0: expected a positive number of integrator steps",
+            ));
         }
         opts.max_steps = n;
     }
     if let Some(s) = limits.max_seconds {
         if !(s.is_finite() && s > 0.0 && s <= 1e9) {
-            return Err(format!(
-                "invalid --max-seconds = {}: expected a wall-clock budget in (0, 1e9] s",
-                num(s)
+            return Err(Failure::flag(
+                "--max-seconds",
+                format!(
+                    "invalid --max-seconds = {}: expected a wall-clock budget in (0, 1e9] s",
+                    num(s)
+                ),
             ));
         }
         opts.max_wall = Some(Duration::from_secs_f64(s));
     }
     let total_budget = match limits.max_total_steps {
         Some(0) => {
-            return Err("invalid --max-total-steps = 0: expected a positive number of integrator steps".into());
+            return Err(Failure::flag(
+                "--max-total-steps",
+                "invalid --max-total-steps = 0: expected a positive number of integrator steps",
+            ));
         }
         Some(n) => n,
         None => DEFAULT_MAX_TOTAL_STEPS,
     };
     let mut total_used = 0u64;
     let alphas = match alpha_deg {
-        Some(a) => vec![check_alpha("--alpha-deg", a).map_err(|e| e.to_string())?],
+        Some(a) => vec![check_alpha("--alpha-deg", a).map_err(|e| Failure::flag("--alpha-deg", e.to_string()))?],
         None => cf.alphas_deg(),
     };
     let phi0 = phi0_deg.to_radians();
@@ -459,7 +475,7 @@ pub fn simulate(
                 report.failed += 1;
                 report
                     .first_error
-                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", path.display()));
+                    .get_or_insert_with(|| format!("{}: alpha = {alpha_deg} deg: {e}", source.label));
                 records.push(SimulateRecord {
                     alpha_deg,
                     dof: cf.dof_number(),

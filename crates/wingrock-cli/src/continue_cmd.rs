@@ -29,7 +29,7 @@ struct LoadedCase {
 
 /// Read the case through the CLI's case reader (the one call to re-point).
 fn load(path: &Path) -> Result<LoadedCase, String> {
-    let cf = crate::case::load(path, |t, n| PredictCase::parse(t, n, "continue"), |c| &c.notes)?;
+    let cf = crate::case::load_file(path, |t, n| PredictCase::parse(t, n, "continue"), |c| &c.notes)?;
     let alpha_deg = *cf
         .alphas_deg
         .first()

@@ -9,9 +9,20 @@
 //! effects. The case-file keys and the JSON field names are a public contract. Degrees exist only
 //! here; the library gets radians.
 
+use crate::case::CaseSource;
+use crate::failure::Failure;
 use crate::output::table;
 use serde_json::{Value, json};
 use std::path::Path;
+
+/// Where `wingrock derivatives` takes its planform from: a case, or an AVL file (`--avl`).
+#[derive(Debug, Clone, Copy)]
+pub enum DerivativesInput<'a> {
+    /// A case with `[geometry]` (and `[lattice]`, `[flight]`, `[vortex_lift]`).
+    Case(&'a CaseSource),
+    /// An AVL geometry file: its surfaces, reference values, Mach and lattice.
+    Avl(&'a Path),
+}
 use wingrock_aero::average_conditions::{AverageDerivatives, Reading, RecipeOptions, average_derivatives};
 use wingrock_aero::{
     AeroModel, AxisDerivatives, FlightState, NonlinearOptions, SolverOptions, Spacing, VortexLatticeOracle,
@@ -19,10 +30,10 @@ use wingrock_aero::{
 };
 use wingrock_case::PlanformCase;
 
-/// Read and parse a case file; `cli_alphas` (deg) replace the file's `flight.alpha_deg`.
-pub(crate) fn load_case(path: &Path, cli_alphas: &[f64], command: &str) -> Result<PlanformCase, String> {
+/// Parse a case; `cli_alphas` (deg) replace the file's `flight.alpha_deg`.
+pub(crate) fn load_case(source: &CaseSource, cli_alphas: &[f64], command: &str) -> Result<PlanformCase, Failure> {
     crate::case::load(
-        path,
+        source,
         |t, n| PlanformCase::parse(t, n, cli_alphas, command),
         |c| &c.notes,
     )
@@ -30,9 +41,12 @@ pub(crate) fn load_case(path: &Path, cli_alphas: &[f64], command: &str) -> Resul
 
 /// The case of `wingrock derivatives --avl FILE`: the file's geometry, lattice and Mach, the
 /// default vortex-lift options, and `alphas_deg`.
-pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<PlanformCase, String> {
+pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<PlanformCase, Failure> {
     if alphas_deg.is_empty() {
-        return Err("--avl needs at least one --alpha-deg (an AVL geometry file has no flight condition)".into());
+        return Err(Failure::flag(
+            "--alpha-deg",
+            "--avl needs at least one --alpha-deg (an AVL geometry file has no flight condition)",
+        ));
     }
     let (file, m) = crate::avl_case::load(path)?;
     if !(0.0..0.99).contains(&m.mach) {
@@ -40,7 +54,8 @@ pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<PlanformCase, 
             "{}: Mach = {}: expected a Mach number in [0, 0.99) (Prandtl-Glauert)",
             path.display(),
             m.mach
-        ));
+        )
+        .into());
     }
     let title = file.title;
     let defaults = PlanformCase::defaults();
@@ -68,14 +83,14 @@ pub(crate) fn avl_case(path: &Path, alphas_deg: &[f64]) -> Result<PlanformCase, 
 }
 
 /// The nonlinear oracle of a case: the case's effects, or every effect off for `potential`.
-pub(crate) fn build_oracle(case: &PlanformCase, path: &Path, potential: bool) -> Result<VortexLatticeOracle, String> {
+pub(crate) fn build_oracle(case: &PlanformCase, label: &str, potential: bool) -> Result<VortexLatticeOracle, String> {
     let options = if potential {
         NonlinearOptions::potential()
     } else {
         case.nonlinear.clone()
     };
     VortexLatticeOracle::from_geometry(case.geometry.clone(), &case.spec, &case.options, options)
-        .map_err(|e| format!("{}: lattice: {e}", path.display()))
+        .map_err(|e| format!("{label}: lattice: {e}"))
 }
 
 /// The nonlinear derivatives at the average condition, and the same for each rung of the
@@ -204,29 +219,27 @@ pub enum Format {
 /// gives the docs/theory.md §3 derivatives at the average condition of `[vortex_lift]` and the contribution
 /// of each effect; the JSON says which with `"vortex_lift"`.
 pub fn derivatives(
-    path: &Path,
-    from_avl: bool,
+    input: DerivativesInput<'_>,
     alphas_deg: &[f64],
     beta_deg: f64,
     potential: bool,
     format: Format,
     vtk: Option<&Path>,
-) -> Result<String, String> {
+) -> Result<String, Failure> {
     let json = format == Format::Json;
-    let case = if from_avl {
-        avl_case(path, alphas_deg)?
-    } else {
-        load_case(path, alphas_deg, "derivatives")?
+    let (case, label) = match input {
+        DerivativesInput::Avl(path) => (avl_case(path, alphas_deg)?, path.display().to_string()),
+        DerivativesInput::Case(source) => (load_case(source, alphas_deg, "derivatives")?, source.label.clone()),
     };
     let potential = potential || case.potential;
     let beta_deg = beta_flag(beta_deg)?;
     // --potential skips the suction tables (one more pass over the lattice)
     let (oracle, model) = if potential {
         let m = AeroModel::new(case.geometry.clone(), &case.spec, &case.options)
-            .map_err(|e| format!("{}: lattice: {e}", path.display()))?;
+            .map_err(|e| format!("{label}: lattice: {e}"))?;
         (None, Some(m))
     } else {
-        (Some(build_oracle(&case, path, false)?), None)
+        (Some(build_oracle(&case, &label, false)?), None)
     };
     let model_ref: &AeroModel = match (&oracle, &model) {
         (Some(o), _) => o.model(),
@@ -393,18 +406,21 @@ pub fn derivatives(
 }
 
 /// `--beta-deg`: a sideslip in (-90, 90) deg.
-pub(crate) fn beta_flag(beta_deg: f64) -> Result<f64, String> {
+pub(crate) fn beta_flag(beta_deg: f64) -> Result<f64, Failure> {
     angle_flag("--beta-deg", beta_deg)
 }
 
 /// An angle flag in (-90, 90) deg.
-pub(crate) fn angle_flag(flag: &str, v: f64) -> Result<f64, String> {
+pub(crate) fn angle_flag(flag: &str, v: f64) -> Result<f64, Failure> {
     if v.is_finite() && v.abs() < 90.0 {
         Ok(v)
     } else {
-        Err(format!(
-            "invalid {flag} = {}: expected an angle in (-90, 90) deg",
-            wingrock_case::num(v)
+        Err(Failure::flag(
+            flag,
+            format!(
+                "invalid {flag} = {}: expected an angle in (-90, 90) deg",
+                wingrock_case::num(v)
+            ),
         ))
     }
 }

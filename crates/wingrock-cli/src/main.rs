@@ -1,29 +1,15 @@
 //! `wingrock`: predict wing rock from a case file.
 //!
-//! This binary is the only part of wingrock that does file IO and formatting (docs/ARCHITECTURE.md).
-//! Errors go to stderr as one line with a non-zero exit status.
-
-mod aero_cmd;
-mod avl_case;
-mod case;
-mod commands;
-mod continue_cmd;
-mod derivatives;
-mod identify_cmd;
-mod output;
-mod plots;
-mod shard_cmd;
-mod sweep_cmd;
-mod text_file;
-mod unsteady_cmd;
-mod validate;
-mod vtk;
+//! This binary and its library (`src/lib.rs`) are the only part of wingrock that does file IO
+//! and formatting (docs/ARCHITECTURE.md). Here: the arguments are parsed, the case file read,
+//! one function of the library called and its text printed. Errors go to stderr as one line
+//! with a non-zero exit status.
 
 use clap::{Parser, Subcommand};
-use output::Report;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
+use wingrock_cli::{CaseSource, Failure, Report};
 
 /// Largest worker count accepted from `RAYON_NUM_THREADS`, as a multiple of the machine's
 /// available parallelism: beyond a few threads per core a CPU-bound sweep only gets slower,
@@ -343,10 +329,11 @@ fn main() -> ExitCode {
         }
     };
     let mut strict = false;
-    let result: Result<Report, String> = match cli.command {
+    let read = |path: &std::path::Path| CaseSource::read(path).map_err(Failure::from);
+    let result: Result<Report, Failure> = match cli.command {
         Command::Predict { case, json, strict: s } => {
             strict = s;
-            commands::predict(&case, json)
+            read(&case).and_then(|c| wingrock_cli::predict(&c, json))
         }
         Command::Simulate {
             case,
@@ -360,13 +347,13 @@ fn main() -> ExitCode {
             strict: s,
         } => {
             strict = s;
-            let limits = commands::SimulateLimits {
+            let limits = wingrock_cli::SimulateLimits {
                 cycles,
                 max_steps,
                 max_seconds,
                 max_total_steps,
             };
-            commands::simulate(&case, alpha_deg, phi0_deg, limits, json)
+            read(&case).and_then(|c| wingrock_cli::simulate(&c, alpha_deg, phi0_deg, limits, json))
         }
         Command::Derivatives {
             case,
@@ -378,17 +365,22 @@ fn main() -> ExitCode {
             format,
             vtk,
         } => {
+            use wingrock_cli::{DerivativesInput, Format};
             let format = match (json, format.as_deref()) {
-                (true, _) | (_, Some("json")) => derivatives::Format::Json,
-                (_, Some("avl-st")) => derivatives::Format::AvlSt,
-                _ => derivatives::Format::Table,
+                (true, _) | (_, Some("json")) => Format::Json,
+                (_, Some("avl-st")) => Format::AvlSt,
+                _ => Format::Table,
             };
-            let (path, from_avl) = match (avl, case) {
-                (Some(a), _) => (a, true),
-                (None, c) => (c.unwrap_or_default(), false),
-            };
-            derivatives::derivatives(&path, from_avl, &alpha_deg, beta_deg, potential, format, vtk.as_deref())
-                .map(Report::text)
+            let vtk = vtk.as_deref();
+            match avl {
+                Some(a) => {
+                    wingrock_cli::derivatives(DerivativesInput::Avl(&a), &alpha_deg, beta_deg, potential, format, vtk)
+                }
+                None => read(&case.unwrap_or_default()).and_then(|c| {
+                    wingrock_cli::derivatives(DerivativesInput::Case(&c), &alpha_deg, beta_deg, potential, format, vtk)
+                }),
+            }
+            .map(Report::text)
         }
         Command::Sweep {
             case,
@@ -400,8 +392,8 @@ fn main() -> ExitCode {
         } => {
             strict = s;
             match (shard, out.as_deref()) {
-                (Some(k), Some(dir)) => shard_cmd::sweep_shard(&case, &k, dir),
-                _ => sweep_cmd::sweep(&case, out.as_deref(), json, csv),
+                (Some(k), Some(dir)) => wingrock_cli::sweep_shard(&case, &k, dir).map_err(Failure::from),
+                _ => read(&case).and_then(|c| wingrock_cli::sweep(&c, out.as_deref(), json, csv, None)),
             }
         }
         Command::Merge {
@@ -412,7 +404,7 @@ fn main() -> ExitCode {
             strict: s,
         } => {
             strict = s;
-            shard_cmd::merge_dirs(&dirs, out.as_deref(), json, csv)
+            wingrock_cli::merge_dirs(&dirs, out.as_deref(), json, csv).map_err(Failure::from)
         }
         Command::Aero {
             case,
@@ -423,7 +415,9 @@ fn main() -> ExitCode {
             potential,
             json,
             vtk,
-        } => aero_cmd::aero(&case, alpha_deg, beta_deg, pbar, rbar, potential, json, vtk.as_deref()).map(Report::text),
+        } => read(&case)
+            .and_then(|c| wingrock_cli::aero(&c, alpha_deg, beta_deg, pbar, rbar, potential, json, vtk.as_deref()))
+            .map(Report::text),
         Command::Continue {
             case,
             parameter,
@@ -431,15 +425,21 @@ fn main() -> ExitCode {
             to,
             out,
             json,
-        } => continue_cmd::continue_cmd(&case, &parameter, from, to, out.as_deref(), json).map(Report::text),
-        Command::Validate { write, check } => validate::validate(write.as_deref(), check.as_deref()).map(Report::text),
+        } => wingrock_cli::continue_cmd(&case, &parameter, from, to, out.as_deref(), json)
+            .map(Report::text)
+            .map_err(Failure::from),
+        Command::Validate { write, check } => wingrock_cli::validate(write.as_deref(), check.as_deref())
+            .map(Report::text)
+            .map_err(Failure::from),
         Command::Identify {
             case,
             alpha_deg,
             reduced_frequency,
             out,
             json,
-        } => identify_cmd::identify(&case, &alpha_deg, reduced_frequency, out.as_deref(), json).map(Report::text),
+        } => wingrock_cli::identify(&case, &alpha_deg, reduced_frequency, out.as_deref(), json)
+            .map(Report::text)
+            .map_err(Failure::from),
         Command::Unsteady {
             case,
             motion,
@@ -447,40 +447,44 @@ fn main() -> ExitCode {
             out,
             json,
             vtk,
-        } => unsteady_cmd::unsteady(
-            &case,
-            motion.as_deref(),
-            alpha_deg,
-            out.as_deref(),
-            json,
-            vtk.as_deref(),
-        )
-        .map(Report::text),
+        } => read(&case)
+            .and_then(|c| {
+                wingrock_cli::unsteady(
+                    &c,
+                    motion.as_deref(),
+                    alpha_deg,
+                    out.as_deref(),
+                    json,
+                    vtk.as_deref(),
+                    true,
+                )
+            })
+            .map(Report::text),
     };
+    finish(result, strict)
+}
+
+/// Print a command's report, or its failure, and give the exit status.
+fn finish(result: Result<Report, Failure>, strict: bool) -> ExitCode {
     match result {
-        // Not one point computed: the run has no result, only its first error.
-        Ok(r) if r.points > 0 && r.failed == r.points => {
-            error_line(r.first_error.as_deref().unwrap_or("no point could be computed"));
-            ExitCode::FAILURE
-        }
         Ok(r) => {
+            // Not one point computed: the run has no result, only its first error.
+            if let Some(e) = r.none_computed() {
+                error_line(&e.message);
+                return ExitCode::FAILURE;
+            }
             let code = write_stdout(&r.text);
             if code != ExitCode::SUCCESS {
                 return code;
             }
-            if strict && r.failed > 0 {
-                error_line(&format!(
-                    "{} of {} points ended in an error (--strict): first {}",
-                    r.failed,
-                    r.points,
-                    r.first_error.as_deref().unwrap_or("")
-                ));
+            if let Some(e) = r.strict_failure().filter(|_| strict) {
+                error_line(&e.message);
                 return ExitCode::FAILURE;
             }
             ExitCode::SUCCESS
         }
         Err(e) => {
-            error_line(&e);
+            error_line(&e.message);
             ExitCode::FAILURE
         }
     }

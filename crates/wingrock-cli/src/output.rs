@@ -3,6 +3,7 @@
 //! Degrees appear here and in the case parser only. JSON never carries NaN: a quantity that
 //! does not exist (no limit cycle, no complete cycle) is `null` or absent.
 
+use crate::failure::Failure;
 use serde::Serialize;
 
 /// What a per-point command (`predict`, `simulate`, `sweep`) produced: the text to print and
@@ -26,6 +27,29 @@ impl Report {
             text,
             ..Default::default()
         }
+    }
+
+    /// The run has no result when not one of its points was computed: its first error.
+    pub fn none_computed(&self) -> Option<Failure> {
+        (self.points > 0 && self.failed == self.points).then(|| {
+            self.first_error
+                .clone()
+                .unwrap_or_else(|| "no point could be computed".into())
+                .into()
+        })
+    }
+
+    /// With `--strict`, a run with any failed point fails: how many, and the first error.
+    pub fn strict_failure(&self) -> Option<Failure> {
+        (self.failed > 0).then(|| {
+            format!(
+                "{} of {} points ended in an error (--strict): first {}",
+                self.failed,
+                self.points,
+                self.first_error.as_deref().unwrap_or("")
+            )
+            .into()
+        })
     }
 }
 

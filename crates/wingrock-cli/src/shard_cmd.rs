@@ -48,8 +48,9 @@ fn shard_name(s: Shard) -> String {
 /// `wingrock sweep CASE --shard K/N --out DIR`: compute the share, write `DIR/shard-K-of-N.msgpack`.
 pub fn sweep_shard(path: &Path, shard: &str, out: &Path) -> Result<Report, String> {
     let shard = parse_shard(shard)?;
-    let text = crate::case::read_case_text(path)?;
-    let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
+    let source = crate::case::CaseSource::read(path)?;
+    let case = crate::case::load(&source, SweepCase::parse, |c| &c.notes)?;
+    let text = source.text;
     check_out_dir(out)?;
     let result = run_shard(&case.spec, shard, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
     let (points, onsets) = (result.points.len(), result.onsets.len());
@@ -143,5 +144,5 @@ pub fn merge_dirs(dirs: &[PathBuf], out: Option<&Path>, json: bool, csv_out: boo
         .map_err(|e| format!("{}: {e}", path.display()))?;
     let results = shards.into_iter().map(|s| s.result).collect();
     let result = merge(&case.spec, results, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
-    finish(&path, &case, &result, out, json, csv_out)
+    finish(&path.display().to_string(), &case, &result, out, json, csv_out)
 }

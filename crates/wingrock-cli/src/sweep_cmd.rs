@@ -7,6 +7,8 @@
 //! `results.json` and the SVG plots are written into DIR. A progress bar is drawn on stderr
 //! only when stderr is a terminal.
 
+use crate::case::CaseSource;
+use crate::failure::Failure;
 use crate::output::{PredictRecord, Report, fmt_opt, footnote, footnotes, table};
 use crate::plots::{Chart, Curve, Stroke, chart};
 use serde::Serialize;
@@ -490,14 +492,29 @@ fn reading_name(r: Reading) -> &'static str {
     }
 }
 
-/// `wingrock sweep`.
-pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
-    let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
+/// `wingrock sweep`. `observer` receives the progress; `None`: a bar on stderr when it is a
+/// terminal ([`progress`]).
+pub fn sweep(
+    source: &CaseSource,
+    out: Option<&Path>,
+    json: bool,
+    csv_out: bool,
+    observer: Option<&dyn Progress>,
+) -> Result<Report, Failure> {
+    let case = crate::case::load(source, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
         check_out_dir(dir)?;
     }
-    let result = run(&case.spec, progress()?.as_ref()).map_err(|e| format!("{}: {e}", path.display()))?;
-    finish(path, &case, &result, out, json, csv_out)
+    let bar;
+    let observer = match observer {
+        Some(o) => o,
+        None => {
+            bar = progress()?;
+            bar.as_ref()
+        }
+    };
+    let result = run(&case.spec, observer).map_err(|e| format!("{}: {e}", source.label))?;
+    Ok(finish(&source.label, &case, &result, out, json, csv_out)?)
 }
 
 /// The progress observer of a command: a bar when stderr is a terminal, nothing otherwise.
@@ -526,7 +543,7 @@ pub(crate) fn check_out_dir(dir: &Path) -> Result<(), String> {
 /// Everything after the computation, shared by `sweep` and `merge` so that both write the same
 /// files: the records, the output files into `out`, and the report on stdout.
 pub(crate) fn finish(
-    path: &Path,
+    label: &str,
     case: &SweepCase,
     result: &SweepResult,
     out: Option<&Path>,
@@ -540,7 +557,7 @@ pub(crate) fn finish(
         first_error: records.iter().find(|r| r.predict.status == "error").map(|r| {
             format!(
                 "{}: configuration \"{}\", flight \"{}\", alpha = {} deg: {}",
-                path.display(),
+                label,
                 r.configuration,
                 r.flight,
                 r.predict.alpha_deg,

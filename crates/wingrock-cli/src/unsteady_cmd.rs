@@ -4,6 +4,8 @@
 //! The case reuses `[geometry]`, `[lattice]`, `[flight]` and `[mass]`, and adds `[unsteady]`
 //! (keys and defaults in docs/unsteady.md). Degrees and dimensional units exist only here.
 
+use crate::case::CaseSource;
+use crate::failure::Failure;
 use crate::plots::{Chart, Curve, Stroke, chart};
 use serde::Serialize;
 use std::io::IsTerminal;
@@ -95,24 +97,27 @@ fn record<'a>(s: &'a Setup, out: &'a RunOutcome) -> Record<'a> {
     }
 }
 
-/// Run the command; returns the text for stdout.
+/// Run the command; returns the text for stdout. `bar`: draw a progress bar on stderr when it
+/// is a terminal.
+#[allow(clippy::too_many_arguments)]
 pub fn unsteady(
-    case: &Path,
+    source: &CaseSource,
     motion: Option<&str>,
     alpha_deg: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
     vtk: Option<&Path>,
-) -> Result<String, String> {
-    let parsed = crate::case::load(case, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
+    bar: bool,
+) -> Result<String, Failure> {
+    let parsed = crate::case::load(source, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
     let UnsteadyRun {
         lattice,
         motion,
         duration,
         notes,
-    } = parsed.build().map_err(|e| format!("{}: {e}", case.display()))?;
+    } = parsed.build().map_err(|e| Failure::case(&source.label, &e))?;
     for n in &notes {
-        eprintln!("{n}");
+        source.note(n);
     }
     let setup = Setup {
         name: parsed.name,
@@ -122,7 +127,7 @@ pub fn unsteady(
         duration,
         time_unit_s: parsed.time_unit_s,
     };
-    let bar = std::io::stderr().is_terminal().then(|| {
+    let bar = (bar && std::io::stderr().is_terminal()).then(|| {
         let b = indicatif::ProgressBar::new(1000);
         if let Ok(style) =
             indicatif::ProgressStyle::with_template("{spinner} unsteady [{bar:40}] t V/c_r {msg} ({eta})")
@@ -142,7 +147,7 @@ pub fn unsteady(
     let result = setup
         .lattice
         .run(&setup.motion, setup.duration, Some(&observer))
-        .map_err(|e| format!("{}: unsteady: {e}", case.display()));
+        .map_err(|e| format!("{}: unsteady: {e}", source.label));
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
@@ -158,7 +163,7 @@ pub fn unsteady(
         let r = record(&setup, &out);
         return serde_json::to_string(&r)
             .map(|s| s + "\n")
-            .map_err(|e| format!("json: {e}"));
+            .map_err(|e| format!("json: {e}").into());
     }
     Ok(summary(&setup, &out))
 }

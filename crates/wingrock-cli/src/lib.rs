@@ -1,0 +1,41 @@
+//! The library behind the `wingrock` binary: every subcommand as a function from a case
+//! ([`CaseSource`]: its text, where it came from) and the command's options to its stdout text
+//! ([`Report`]) or a one-line [`Failure`]. The binary (`main.rs`) parses the arguments, reads
+//! the case file, calls one of these and prints; the Python package (crate `wingrock-py`) calls
+//! the same functions with `json = true`, so that its results are the `--json` output itself,
+//! not a second rendering of it.
+//!
+//! Only this crate does file IO and formatting (docs/ARCHITECTURE.md). The functions here write
+//! files only where an option asks for them (`out`, `vtk`: `None` writes nothing) and draw a
+//! progress bar only when asked and stderr is a terminal.
+
+mod aero_cmd;
+mod avl_case;
+mod case;
+mod commands;
+mod continue_cmd;
+mod derivatives;
+mod failure;
+mod identify_cmd;
+mod output;
+mod plots;
+mod shard_cmd;
+mod sweep_cmd;
+mod text_file;
+mod unsteady_cmd;
+mod validate;
+mod vtk;
+
+pub use aero_cmd::aero;
+pub use case::CaseSource;
+pub use commands::{SimulateLimits, predict, simulate};
+pub use continue_cmd::continue_cmd;
+pub use derivatives::{DerivativesInput, Format, derivatives};
+pub use failure::Failure;
+pub use identify_cmd::identify;
+pub use output::Report;
+pub use shard_cmd::{merge_dirs, sweep_shard};
+pub use sweep_cmd::sweep;
+pub use unsteady_cmd::unsteady;
+pub use validate::validate;
+pub use wingrock_sweep::Progress;
