@@ -4,9 +4,9 @@
 build:
     cargo build --release --workspace
 
-# The README's test command.
+# The README's test command (the Rust tests, then the Python package in a fresh venv).
 test:
-    cargo test --release --locked
+    scripts/test-all
 
 # Criterion benchmarks of the iteration core (not run in CI).
 bench:

@@ -38,4 +38,4 @@ pub use shard_cmd::{merge_dirs, sweep_shard};
 pub use sweep_cmd::sweep;
 pub use unsteady_cmd::unsteady;
 pub use validate::validate;
-pub use wingrock_sweep::Progress;
+pub use wingrock_sweep::{Progress, Silent as SilentProgress};

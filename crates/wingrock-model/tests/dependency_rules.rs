@@ -100,22 +100,39 @@ fn the_graph_is_the_workspace() {
         "wingrock-validation",
         "wingrock-continuation",
         "wingrock-cli",
+        "wingrock-py",
     ] {
         assert!(g.contains_key(krate), "{krate} missing from cargo metadata");
     }
 }
 
+/// The CLI is the top layer; its library has one user, the Python package, which is a second
+/// front end on the same commands and nothing else: it depends on no wingrock crate but the
+/// CLI (so every result it gives is the CLI's `--json`), and nothing depends on it.
 #[test]
-fn no_crate_depends_on_the_cli() {
+fn only_the_python_package_depends_on_the_cli() {
     let g = workspace();
     for (krate, kinds) in &g {
         for (kind, deps) in kinds {
             assert!(
-                krate == "wingrock-cli" || !deps.contains("wingrock-cli"),
+                matches!(krate.as_str(), "wingrock-cli" | "wingrock-py") || !deps.contains("wingrock-cli"),
                 "{krate} has a {kind} dependency on wingrock-cli: the CLI is the top layer"
+            );
+            assert!(
+                !deps.contains("wingrock-py"),
+                "{krate} has a {kind} dependency on wingrock-py: the Python package is a leaf"
             );
         }
     }
+    let direct_deps: BTreeSet<String> = direct(&g, "wingrock-py", "normal")
+        .chain(direct(&g, "wingrock-py", "build"))
+        .cloned()
+        .collect();
+    assert_eq!(
+        wingrock(&direct_deps),
+        BTreeSet::from(["wingrock-cli"]),
+        "wingrock-py declares {direct_deps:?}"
+    );
 }
 
 #[test]

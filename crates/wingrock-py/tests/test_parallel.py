@@ -1,0 +1,117 @@
+"""The GIL is released during a call, a sweep reports progress, and Dask maps points."""
+
+import threading
+import time
+
+import pytest
+
+import wingrock
+from conftest import FIXTURES, same
+
+TABLE = FIXTURES / "delta80_table_sweep.toml"
+
+
+def slow_simulate_case():
+    """The contract case at 12 angles of attack: ~0.1 s of integration each, one thread
+    (simulate runs its points in order), so the main thread has a core of its own."""
+    text = (FIXTURES / "delta80_derivatives.toml").read_text()
+    alphas = ", ".join(str(25.0 + 0.5 * i) for i in range(12))
+    return text.replace("alpha_deg = 30.0", f"alpha_deg = [{alphas}]")
+
+
+def test_the_gil_is_released_while_rust_runs():
+    case = slow_simulate_case()
+    window = {}
+
+    def work():
+        window["start"] = time.perf_counter()
+        window["result"] = wingrock.simulate(case)
+        window["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=work)
+    stamps = []
+    worker.start()
+    n = 0
+    while worker.is_alive():
+        n += 1
+        if n % 1000 == 0:
+            stamps.append(time.perf_counter())
+    worker.join()
+    assert len(window["result"]) == 12
+    inside = [t for t in stamps if window["start"] < t < window["end"]]
+    # Holding the GIL, the call would stop this loop from its start to its end: at most a
+    # stamp or two (a thread switch before the call enters Rust). Released, the loop runs all
+    # along (thousands of stamps a second); 20 is far from both.
+    assert window["end"] - window["start"] > 0.05, "the call must be long enough to tell"
+    assert len(inside) >= 20, f"{len(inside)} stamps of the main thread during the call"
+
+
+def test_progress_is_monotonic_up_to_the_total():
+    calls = []
+    result = wingrock.sweep(TABLE, progress=lambda done, total: calls.append((done, total)))
+    assert calls, "the callback was called"
+    done = [d for d, _ in calls]
+    assert done == sorted(done), "done never decreases"
+    assert all(0 <= d <= t for d, t in calls)
+    assert calls[-1][0] == calls[-1][1], "the last call is done == total"
+    # one unit per point at least (plus the onset search and the cycle details)
+    assert calls[-1][1] >= len(result) == 26
+    same(result, wingrock.sweep(TABLE))
+
+
+def test_a_failing_callback_raises_from_the_sweep():
+    def progress(done, total):
+        raise KeyError("stop")
+
+    with pytest.raises(KeyError):
+        wingrock.sweep(TABLE, progress=progress)
+
+
+def test_callbacks_come_from_worker_threads_holding_the_gil():
+    seen = set()
+
+    def progress(done, total):
+        seen.add(threading.get_ident())
+        sum(range(100))  # Python code runs: the GIL is held here
+
+    wingrock.sweep(TABLE, progress=progress)
+    assert seen, "called"
+
+
+@pytest.fixture(scope="module")
+def client():
+    distributed = pytest.importorskip("distributed")
+    # two worker processes (the sweep points cross a pickle boundary), one thread each,
+    # no dashboard
+    cluster = distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None, silence_logs=40
+    )
+    with distributed.Client(cluster) as c:
+        yield c
+    cluster.close()
+
+
+def test_dask_map_over_alpha_equals_one_sweep(client):
+    tomllib = pytest.importorskip("tomllib")
+    with open(TABLE, "rb") as f:
+        doc = tomllib.load(f)
+    whole = wingrock.sweep(doc)
+    alphas = [r["alpha_deg"] for r in whole]
+    cases = [dict(doc, flight=dict(doc["flight"], alpha_deg=a)) for a in alphas]
+    futures = client.map(wingrock.sweep, cases)
+    parts = client.gather(futures)
+    assert len({f.key for f in futures}) == len(alphas)
+    # a sweep point is independent of the others: bit for bit the same record
+    same([p[0] for p in parts], whole)
+
+
+def test_dask_map_predict_and_errors_keep_their_key(client):
+    text = (FIXTURES / "delta80_derivatives.toml").read_text()
+    alphas = [26.0, 28.0, 30.0, 32.0]
+    direct = wingrock.predict(text.replace("alpha_deg = 30.0", f"alpha_deg = {alphas}"))
+    parts = client.gather(client.map(wingrock.predict, [text.replace("alpha_deg = 30.0", f"alpha_deg = {a}") for a in alphas]))
+    same([p[0] for p in parts], direct)
+    bad = client.submit(wingrock.predict, text.replace("speed = 50.0", "speed = -1.0"))
+    with pytest.raises(wingrock.CaseError) as e:
+        bad.result()
+    assert e.value.key == "flight.speed"
