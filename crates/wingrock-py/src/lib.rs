@@ -82,7 +82,8 @@ fn case_source(py: Python<'_>, case: &Bound<'_, PyAny>) -> PyResult<CaseSource> 
         return Ok(text(toml, "<dict>"));
     }
     let path: PathBuf = if let Ok(s) = case.cast::<PyString>() {
-        let s = s.to_str()?;
+        let s = s.to_cow()?;
+        let s: &str = &s;
         if s.contains('\n') || (!Path::new(s).is_file() && s.contains('=')) {
             return Ok(text(s.to_string(), "<string>"));
         }
@@ -121,7 +122,7 @@ fn dict_table(py: Python<'_>, d: &Bound<'_, PyDict>, at: &str) -> PyResult<toml:
                 ),
             ));
         };
-        let k = k.to_str()?.to_string();
+        let k = k.to_cow()?.into_owned();
         let key = if at.is_empty() { k.clone() } else { format!("{at}.{k}") };
         table.insert(k, toml_value(py, &v, &key)?);
     }
@@ -147,7 +148,7 @@ fn toml_value(py: Python<'_>, v: &Bound<'_, PyAny>, key: &str) -> PyResult<toml:
         return Ok(toml::Value::Float(v.extract::<f64>()?));
     }
     if let Ok(s) = v.cast::<PyString>() {
-        return Ok(toml::Value::String(s.to_str()?.to_string()));
+        return Ok(toml::Value::String(s.to_cow()?.into_owned()));
     }
     if let Ok(d) = v.cast::<PyDict>() {
         return dict_table(py, d, key).map(toml::Value::Table);
