@@ -34,9 +34,7 @@ const FLAGS: [(&str, &str); 13] = [
 
 /// A flag in a message or key, as its keyword argument.
 fn keyword(text: &str) -> String {
-    FLAGS
-        .iter()
-        .fold(text.to_string(), |t, (flag, kw)| t.replace(flag, kw))
+    FLAGS.iter().fold(text.to_string(), |t, (flag, kw)| t.replace(flag, kw))
 }
 
 /// The Python exception of a failure: `wingrock.CaseError` (also a `ValueError`) when the input
@@ -89,22 +87,24 @@ fn case_source(py: Python<'_>, case: &Bound<'_, PyAny>) -> PyResult<CaseSource> 
         }
         PathBuf::from(s)
     } else {
-        let fspath = py
-            .import("os")?
-            .call_method1("fspath", (case,))
-            .map_err(|_| {
-                PyTypeError::new_err(format!(
-                    "case: expected a TOML file path (str or os.PathLike), TOML text (str) or a dict, got {}",
-                    case.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
-                ))
-            })?;
+        let fspath = py.import("os")?.call_method1("fspath", (case,)).map_err(|_| {
+            PyTypeError::new_err(format!(
+                "case: expected a TOML file path (str or os.PathLike), TOML text (str) or a dict, got {}",
+                case.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            ))
+        })?;
         PathBuf::from(fspath.extract::<String>().map_err(|_| {
             PyTypeError::new_err("case: expected a str path from os.fspath (bytes paths are not supported)")
         })?)
     };
     let source = CaseSource::read(&path).map_err(|message| case_error(py, None, message))?;
     // The notes are kept and become Python warnings, never lines on stderr.
-    Ok(CaseSource::from_text(source.text, source.name, source.dir, source.label))
+    Ok(CaseSource::from_text(
+        source.text,
+        source.name,
+        source.dir,
+        source.label,
+    ))
 }
 
 /// A dict of the case schema as a TOML table; `at` is the dotted key of the dict.
@@ -169,7 +169,10 @@ fn toml_value(py: Python<'_>, v: &Bound<'_, PyAny>, key: &str) -> PyResult<toml:
         let what = if v.is_none() {
             "None (omit the key instead)".to_string()
         } else {
-            format!("a {}", v.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string()))
+            format!(
+                "a {}",
+                v.get_type().name().map_or_else(|_| "?".into(), |n| n.to_string())
+            )
         };
         return Err(case_error(
             py,
@@ -320,7 +323,14 @@ fn derivatives(
         (Some(case), None) => {
             let source = case_source(py, case)?;
             run(py, source, |s| {
-                wingrock_cli::derivatives(DerivativesInput::Case(s), &alphas, beta_deg, potential, Format::Json, None)
+                wingrock_cli::derivatives(
+                    DerivativesInput::Case(s),
+                    &alphas,
+                    beta_deg,
+                    potential,
+                    Format::Json,
+                    None,
+                )
             })?
         }
         (None, Some(avl)) => {
@@ -331,7 +341,14 @@ fn derivatives(
                     .map_err(|_| PyTypeError::new_err("avl: expected an AVL file path (str or os.PathLike)"))?,
             );
             py.detach(|| {
-                wingrock_cli::derivatives(DerivativesInput::Avl(&path), &alphas, beta_deg, potential, Format::Json, None)
+                wingrock_cli::derivatives(
+                    DerivativesInput::Avl(&path),
+                    &alphas,
+                    beta_deg,
+                    potential,
+                    Format::Json,
+                    None,
+                )
             })
             .map_err(|e| raise(py, e))?
         }
@@ -410,12 +427,7 @@ impl wingrock_cli::Progress for Callback {
 /// for the call). `strict=True` raises if any point failed.
 #[pyfunction]
 #[pyo3(signature = (case, *, progress = None, strict = false))]
-fn sweep(
-    py: Python<'_>,
-    case: &Bound<'_, PyAny>,
-    progress: Option<Py<PyAny>>,
-    strict: bool,
-) -> PyResult<Py<PyAny>> {
+fn sweep(py: Python<'_>, case: &Bound<'_, PyAny>, progress: Option<Py<PyAny>>, strict: bool) -> PyResult<Py<PyAny>> {
     let source = case_source(py, case)?;
     let callback = progress.filter(|p| !p.is_none(py)).map(|callback| Callback {
         callback,

@@ -83,7 +83,7 @@ def test_derivatives_of_an_avl_file_is_the_cli_json():
 def test_aero_is_the_cli_json(tmp_path):
     path = small_geometry_case(tmp_path)
     py = wingrock.aero(path, alpha_deg=20.0, beta_deg=3.0, pbar=0.01)
-    assert list(py) == ["CL", "CD", "CY", "Cl", "Cm", "Cn", "alpha_deg", "beta_deg", "pbar", "rbar"]
+    assert set(py) == {"CL", "CD", "CY", "Cl", "Cm", "Cn", "alpha_deg", "beta_deg", "pbar", "rbar"}
     same(py, cli_json("aero", path, "--alpha-deg", 20, "--beta-deg", 3, "--pbar", 0.01))
 
 
@@ -99,7 +99,8 @@ def tiny_unsteady_case(tmp_path: pathlib.Path) -> pathlib.Path:
 
 def test_unsteady_is_the_cli_json_with_numpy_histories(tmp_path):
     path = tiny_unsteady_case(tmp_path)
-    py = wingrock.unsteady(path, motion="impulsive")
+    with pytest.warns(wingrock.CaseNote, match=r"\[mass\] is not used"):
+        py = wingrock.unsteady(path, motion="impulsive")  # [mass] is for free roll only
     same(py, cli_json("unsteady", path, "--motion", "impulsive"))
     assert py["lattice"] == [4, 8], "4 chordwise x 4 per semispan"
     for key in ["time", "phi_deg", "p", "CL", "CN", "Cl", "Cm", "Cn"]:

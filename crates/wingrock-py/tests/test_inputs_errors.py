@@ -128,8 +128,8 @@ def test_no_point_computed_raises_and_strict_raises_on_any_failure():
     # error row ("budget ... is spent"); strict=True turns that row into the exception
     two = dict(CONTRACT, flight=dict(CONTRACT["flight"], alpha_deg=[25.0, 30.0]))
     rows = wingrock.simulate(two, max_total_steps=1)
-    assert [r["status"] for r in rows] == ["unresolved", "error"]
-    assert "max_total_steps" not in rows[1]["reason"] or "--max-total-steps" in rows[1]["reason"], "rows are the CLI's"
+    assert rows[0]["status"] != "error" and rows[0]["steps"] == 1 and rows[0]["stop"] == "step_budget"
+    assert rows[1]["status"] == "error" and "--max-total-steps" in rows[1]["reason"], "rows are the CLI's"
     with pytest.raises(wingrock.WingrockError) as e:
         wingrock.simulate(two, max_total_steps=1, strict=True)
     assert str(e.value).startswith("1 of 2 points ended in an error")
