@@ -337,7 +337,7 @@ fn derivatives(
             let path = PathBuf::from(
                 py.import("os")?
                     .call_method1("fspath", (avl,))
-                    .and_then(|p| p.extract::<String>().map_err(Into::into))
+                    .and_then(|p| p.extract::<String>())
                     .map_err(|_| PyTypeError::new_err("avl: expected an AVL file path (str or os.PathLike)"))?,
             );
             py.detach(|| {
