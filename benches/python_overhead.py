@@ -42,17 +42,30 @@ def measure(case, repeat):
     return total, inside, overhead
 
 
+def cpu_model():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown CPU"
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeat", type=int, default=5000)
     args = parser.parse_args()
     text = CASE.read_text()
     result = wingrock.predict(text)
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, {platform.processor() or platform.platform()}")
+    print(f"machine: {cpu_model()}, {os.cpu_count()} cores, {platform.machine()}, {platform.platform()}")
+    if hasattr(os, "getloadavg"):
+        print("load average: %.2f %.2f %.2f" % os.getloadavg())
     print(f"python {platform.python_version()}, wingrock {wingrock.__version__}")
     print(
         f"problem: {CASE.relative_to(REPO)}, {len(result)} angle of attack, 1-DOF closed form (Eq. 9), "
-        f"{len(text)} bytes of TOML; {args.repeat} calls each"
+        f"{len(text.encode())} bytes of TOML; {args.repeat} calls each"
     )
     for label, case in [("TOML text", text), ("path", CASE), ("dict", None)]:
         if case is None:
