@@ -67,6 +67,17 @@ fn one(p: [f64; 3], ax: f64, ay: f64, az: f64, dx: f64, dy: f64, dz: f64, ct: f6
     (k, c)
 }
 
+/// [`one`] for [`LANES`] segments at once, written operation by operation over the lanes so that
+/// each line is one vector instruction (the compiler's loop vectoriser sees straight lane loops,
+/// not a call per lane). The arithmetic of each lane is exactly that of [`one`].
+/// Whether the AVX2 + FMA copy of the segment sum can run here (checked once, then cached by
+/// `std`'s feature detection).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+fn wide_lanes() -> bool {
+    std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
 /// A set of straight vortex segments with one core radius, as flat arrays.
 #[derive(Debug, Clone, Default)]
 pub struct SegmentSet {
@@ -145,8 +156,83 @@ impl SegmentSet {
     /// The sum runs in [`LANES`] independent partial sums (fixed lanes, so the result does not
     /// depend on anything but the segment order): that frees the square roots and divisions of
     /// neighbouring segments from one long dependency chain and lets the compiler use SIMD.
+    ///
+    /// On x86-64 processors with AVX2 and FMA (detected once at run time) the same sum runs in a
+    /// copy compiled for those instructions: every lane does the same IEEE operations in the same
+    /// order (Rust never contracts a multiply and an add into an FMA on its own), so the result is
+    /// bit for bit that of the baseline copy, only computed four lanes at a time.
     #[inline]
     pub fn velocity_at(&self, p: [f64; 3]) -> [f64; 3] {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if wide_lanes() {
+                #[allow(unsafe_code)]
+                // SAFETY: `wide_lanes` checked that the processor has AVX2 and FMA.
+                return unsafe { self.velocity_at_avx2(p) };
+            }
+        }
+        self.velocity_at_baseline(p)
+    }
+
+    /// [`Self::velocity_at`] in AVX2 registers, four segments per instruction. Each lane does
+    /// exactly the operations of [`one`], in its order, with no fused multiply-add, and the lanes
+    /// are the baseline's [`LANES`] partial sums: the result is the baseline's bit for bit.
+    ///
+    /// # Safety
+    /// The processor must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(unsafe_code)]
+    unsafe fn velocity_at_avx2(&self, p: [f64; 3]) -> [f64; 3] {
+        use std::arch::x86_64::*;
+        const _: () = assert!(LANES == 4, "one AVX2 register holds the four lanes");
+        let n = self.gamma.len();
+        let (ax, ay, az) = (&self.ax[..n], &self.ay[..n], &self.az[..n]);
+        let (dx, dy, dz) = (&self.dx[..n], &self.dy[..n], &self.dz[..n]);
+        let (ct, g) = (&self.core_term[..n], &self.gamma[..n]);
+        let full = n / LANES * LANES;
+        let (px, py, pz) = (_mm256_set1_pd(p[0]), _mm256_set1_pd(p[1]), _mm256_set1_pd(p[2]));
+        let floor = _mm256_set1_pd(DEN_FLOOR);
+        let (mut sx, mut sy, mut sz) = (_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd());
+        let (add, sub, mul) = (_mm256_add_pd, _mm256_sub_pd, _mm256_mul_pd);
+        let mut base = 0;
+        while base < full {
+            // SAFETY: base + LANES <= full <= n, the length of every slice
+            let ld = |v: &[f64]| unsafe { _mm256_loadu_pd(v.as_ptr().add(base)) };
+            let (dxv, dyv, dzv) = (ld(dx), ld(dy), ld(dz));
+            let (r1x, r1y, r1z) = (sub(px, ld(ax)), sub(py, ld(ay)), sub(pz, ld(az)));
+            let (r2x, r2y, r2z) = (sub(r1x, dxv), sub(r1y, dyv), sub(r1z, dzv));
+            let cx = sub(mul(r1y, r2z), mul(r1z, r2y));
+            let cy = sub(mul(r1z, r2x), mul(r1x, r2z));
+            let cz = sub(mul(r1x, r2y), mul(r1y, r2x));
+            let n1 = _mm256_sqrt_pd(add(add(mul(r1x, r1x), mul(r1y, r1y)), mul(r1z, r1z)));
+            let n2 = _mm256_sqrt_pd(add(add(mul(r2x, r2x), mul(r2y, r2y)), mul(r2z, r2z)));
+            let c2 = add(add(mul(cx, cx), mul(cy, cy)), mul(cz, cz));
+            let den = _mm256_sqrt_pd(add(mul(c2, c2), ld(ct)));
+            let dot1 = add(add(mul(dxv, r1x), mul(dyv, r1y)), mul(dzv, r1z));
+            let dot2 = add(add(mul(dxv, r2x), mul(dyv, r2y)), mul(dzv, r2z));
+            let q = mul(mul(n1, n2), den);
+            let raw = _mm256_div_pd(mul(ld(g), sub(mul(dot1, n2), mul(dot2, n1))), q);
+            let k = _mm256_and_pd(raw, _mm256_cmp_pd::<_CMP_GT_OQ>(q, floor));
+            sx = add(sx, mul(k, cx));
+            sy = add(sy, mul(k, cy));
+            sz = add(sz, mul(k, cz));
+            base += LANES;
+        }
+        let mut acc = [[0.0f64; LANES]; 3];
+        // SAFETY: each destination is an array of four f64
+        unsafe {
+            _mm256_storeu_pd(acc[0].as_mut_ptr(), sx);
+            _mm256_storeu_pd(acc[1].as_mut_ptr(), sy);
+            _mm256_storeu_pd(acc[2].as_mut_ptr(), sz);
+        }
+        tail_and_total(p, (ax, ay, az), (dx, dy, dz), ct, g, full, acc)
+    }
+
+    /// [`Self::velocity_at`] for the baseline instruction set (also the body of the AVX2 copy,
+    /// into which it is inlined).
+    #[inline(always)]
+    fn velocity_at_baseline(&self, p: [f64; 3]) -> [f64; 3] {
         let n = self.gamma.len();
         let (ax, ay, az) = (&self.ax[..n], &self.ay[..n], &self.az[..n]);
         let (dx, dy, dz) = (&self.dx[..n], &self.dy[..n], &self.dz[..n]);
@@ -172,15 +258,30 @@ impl SegmentSet {
             }
             base += LANES;
         }
-        for i in full..n {
-            let (kk, cc) = one(p, ax[i], ay[i], az[i], dx[i], dy[i], dz[i], ct[i], g[i]);
-            acc[0][0] += kk * cc[0];
-            acc[1][0] += kk * cc[1];
-            acc[2][0] += kk * cc[2];
-        }
-        let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
-        [INV_4PI * sum(&acc[0]), INV_4PI * sum(&acc[1]), INV_4PI * sum(&acc[2])]
+        tail_and_total(p, (ax, ay, az), (dx, dy, dz), ct, g, full, acc)
     }
+}
+
+/// The segments past the last full block, added to lane 0, then the lanes summed: the common end
+/// of both copies of the segment sum.
+#[inline(always)]
+fn tail_and_total(
+    p: [f64; 3],
+    a: (&[f64], &[f64], &[f64]),
+    d: (&[f64], &[f64], &[f64]),
+    ct: &[f64],
+    g: &[f64],
+    full: usize,
+    mut acc: [[f64; LANES]; 3],
+) -> [f64; 3] {
+    for i in full..g.len() {
+        let (kk, cc) = one(p, a.0[i], a.1[i], a.2[i], d.0[i], d.1[i], d.2[i], ct[i], g[i]);
+        acc[0][0] += kk * cc[0];
+        acc[1][0] += kk * cc[1];
+        acc[2][0] += kk * cc[2];
+    }
+    let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
+    [INV_4PI * sum(&acc[0]), INV_4PI * sum(&acc[1]), INV_4PI * sum(&acc[2])]
 }
 
 /// A set of semi-infinite vortex lines: each starts at a point and runs to infinity along a unit
@@ -281,5 +382,41 @@ pub fn induced_velocities(targets: &[[f64; 3]], segments: &SegmentSet, lines: &S
         targets.iter().map(eval).collect()
     } else {
         targets.par_iter().with_min_len(16).map(eval).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The run-time dispatched sum (the AVX2 copy where the processor has it) equals the
+    /// baseline copy bit for bit: same operations, same order, only wider registers. Any
+    /// difference at all (an FMA contraction, a reordered lane) fails.
+    #[test]
+    fn dispatched_sum_is_bitwise_the_baseline_sum() {
+        // a deterministic scatter of 203 segments (not a multiple of LANES: the tail runs too)
+        let mut x: u64 = 0x9e37_79b9_7f4a_7c15;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for core in [0.0, 0.05] {
+            let mut set = SegmentSet::new(core);
+            for _ in 0..203 {
+                let a = [next(), next(), next()];
+                let b = [a[0] + next(), a[1] + next(), a[2] + next()];
+                set.push(a, b, next());
+            }
+            for _ in 0..50 {
+                let p = [next(), next(), next()];
+                let fast = set.velocity_at(p);
+                let base = set.velocity_at_baseline(p);
+                for d in 0..3 {
+                    assert_eq!(fast[d].to_bits(), base[d].to_bits(), "component {d} at {p:?}");
+                }
+            }
+        }
     }
 }
