@@ -40,6 +40,6 @@ pub use planform::PlanformCase;
 pub use predict::{PolynomialCase, PredictCase, RollCase};
 pub use schema::{CaseDocument, Units};
 pub use sweep::{AeroKind, Experiment, SweepCase};
-pub use unsteady::{IdentifySource, UnsteadyCase, UnsteadyRun};
+pub use unsteady::{IdentifySource, UnsteadyCase, UnsteadyRun, UnsteadySweep};
 pub use values::{MAX_ALPHA_POINTS, check_alpha, parse_alpha_list};
 pub use vortex_lift::AverageCondition;

@@ -223,6 +223,8 @@ pub(crate) struct SweepTable {
     pub(crate) loops_alpha_deg: Option<toml::Value>,
     pub(crate) configuration: Option<Vec<toml::Table>>,
     pub(crate) max_memory_mib: Option<i64>,
+    /// With `model.aero = "unsteady"`: confirm each α by a free-to-roll run of the lattice.
+    pub(crate) free_roll: Option<bool>,
 }
 
 /// `[experiment]`.

@@ -122,6 +122,20 @@ impl SweepCase {
             (Some(_), None) => AeroKind::Geometry,
             (None, Some(_)) => AeroKind::Derivatives,
         };
+        if m.and_then(|m| m.aero.as_deref()) == Some("unsteady") {
+            return Err(CaseError::invalid(
+                "model.aero",
+                "\"unsteady\"",
+                "\"vortex-lift\" or \"potential\" here: an unsteady sweep is read by `UnsteadySweep` (`wingrock sweep` dispatches to it)",
+            ));
+        }
+        if raw.sweep.as_ref().and_then(|s| s.free_roll).is_some() {
+            return Err(CaseError::not_used(
+                "sweep.free_roll",
+                "without model.aero = \"unsteady\"",
+                "a free-to-roll confirmation only of the unsteady lattice's sweep",
+            ));
+        }
         let vortex_lift = choice(
             "model.aero",
             m.and_then(|m| m.aero.as_deref()),

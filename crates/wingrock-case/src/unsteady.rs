@@ -360,18 +360,95 @@ impl IdentifySource {
         let v = self.alpha_deg.as_ref().ok_or_else(|| {
             CaseError::missing(
                 "flight.alpha_deg",
-                "an angle or a list of angles in deg, or give --alpha-deg",
+                "an angle, a list of angles or a range { from, to, step } in deg, or give --alpha-deg",
             )
         })?;
-        let num = |x: &toml::Value| x.as_float().or_else(|| x.as_integer().map(|i| i as f64));
-        match v {
-            toml::Value::Array(a) => a
-                .iter()
-                .map(|x| num(x).ok_or_else(|| CaseError::invalid("flight.alpha_deg entry", x, "an angle in deg")))
-                .collect(),
-            x => num(x)
-                .map(|a| vec![a])
-                .ok_or_else(|| CaseError::invalid("flight.alpha_deg", x, "an angle or a list of angles in deg")),
+        crate::values::parse_alpha_list("flight.alpha_deg", v)
+    }
+}
+
+/// The sweep of the unsteady lattice through the paper's theory (`[model] aero = "unsteady"`,
+/// docs/unsteady.md, "Sweeps"): per α, the Eq. 2–3 derivatives identified from forced-roll
+/// cycles, the theory's cycle from them, and on request (`[sweep] free_roll = true`) a
+/// free-to-roll run of the same lattice. The lattice, wake and rig come from the sections that
+/// `wingrock unsteady` reads ([`UnsteadyCase`], built at each α).
+#[derive(Debug, Clone, PartialEq)]
+pub struct UnsteadySweep {
+    /// The angles of attack, deg, in the order written.
+    pub alphas_deg: Vec<f64>,
+    /// Whether each α is confirmed by a free-to-roll run.
+    pub free_roll: bool,
+}
+
+impl UnsteadySweep {
+    /// `Some` when the case asks for the unsteady lattice (`model.aero = "unsteady"`); the keys
+    /// of `[model]` and `[sweep]` that this sweep cannot honour are errors, not silent drops.
+    pub fn detect(text: &str) -> Result<Option<Self>, CaseError> {
+        let doc = CaseDocument::parse(text)?;
+        let Some(m) = doc.model.as_ref() else {
+            return Ok(None);
+        };
+        if m.aero.as_deref() != Some("unsteady") {
+            return Ok(None);
         }
+        if doc.geometry.is_none() {
+            return Err(CaseError::missing_table(
+                "geometry",
+                "a planform for model.aero = \"unsteady\"",
+            ));
+        }
+        if doc.derivatives.is_some() {
+            return Err(CaseError::conflict(
+                "[derivatives] with model.aero = \"unsteady\"",
+                "a planform only: the lattice identifies the derivatives",
+            ));
+        }
+        if let Some(d) = m.dof
+            && d != 1
+        {
+            return Err(CaseError::invalid(
+                "model.dof",
+                d,
+                "1 with model.aero = \"unsteady\" (the free-to-roll rig has one degree of freedom)",
+            ));
+        }
+        let unused = |key: &str, given: bool| -> Result<(), CaseError> {
+            if given {
+                Err(CaseError::not_used(
+                    key,
+                    "with model.aero = \"unsteady\"",
+                    "the keys of the unsteady sweep: model.dof, sweep.free_roll and the sections of `wingrock unsteady`",
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        unused("model.method", m.method.is_some())?;
+        unused("model.kinematics", m.kinematics.is_some())?;
+        unused("model.reading", m.reading.is_some())?;
+        unused("model.beta_update", m.beta_update.is_some())?;
+        let sweep = doc.sweep.clone().unwrap_or_default();
+        unused("sweep.speeds", sweep.speeds.is_some())?;
+        unused("sweep.loops_alpha_deg", sweep.loops_alpha_deg.is_some())?;
+        unused("sweep.configuration", sweep.configuration.is_some())?;
+        unused("sweep.max_memory_mib", sweep.max_memory_mib.is_some())?;
+        let alpha = doc
+            .flight
+            .as_ref()
+            .and_then(|f| f.alpha_deg.as_ref())
+            .ok_or_else(|| CaseError::missing("flight.alpha_deg", "the angles of attack of the sweep, deg"))?;
+        let alphas_deg = crate::values::parse_alpha_list("flight.alpha_deg", alpha)?;
+        let free_roll = sweep.free_roll.unwrap_or(false);
+        if free_roll {
+            let mass = doc.mass.as_ref().and_then(|m| m.Ixx);
+            let f = doc.flight.as_ref();
+            if mass.is_none() || f.and_then(|f| f.speed).is_none() || f.and_then(|f| f.density).is_none() {
+                return Err(CaseError::missing(
+                    "mass.Ixx, flight.speed and flight.density",
+                    "the free-to-roll rig that sweep.free_roll = true runs",
+                ));
+            }
+        }
+        Ok(Some(Self { alphas_deg, free_roll }))
     }
 }

@@ -13,18 +13,40 @@ use wingrock_case::IdentifySource;
 use wingrock_unsteady::{IdentifiedDerivatives, Motion};
 
 /// The forced-roll design at reference reduced frequency `k0`: three amplitudes at `k0` separate
-/// the amplitude terms, one at `k0/2` the rate term (docs/unsteady.md, identification).
+/// the amplitude terms, one at `2 k0` the rate term (docs/unsteady.md, identification). The
+/// default `k0` = 0.025 and `2 k0` bracket the representative rig's natural frequency
+/// (k ≈ 0.03 at α = 25° for the 80° delta), and the faster point costs half a slow one.
 fn design(k0: f64) -> Vec<(f64, f64)> {
     let d = |x: f64| x.to_radians();
-    vec![(d(5.0), k0), (d(15.0), k0), (d(25.0), k0), (d(15.0), 0.5 * k0)]
+    vec![(d(5.0), k0), (d(15.0), k0), (d(25.0), k0), (d(15.0), 2.0 * k0)]
 }
 
-/// Cycles run per design point; the first harmonic is taken from the last (the loop is periodic
-/// to 1e-3 after one, docs/validation/unsteady.md §5).
-const CYCLES: usize = 3;
+/// The design's description for the output.
+const DESIGN_TEXT: &str = "A = 5, 15, 25 deg at k0 and 15 deg at 2 k0";
+
+/// The default reference reduced frequency of the design.
+pub(crate) const DEFAULT_K0: f64 = 0.025;
+
+/// Cycles run per design point; the first harmonic is taken from the last. The loop of the 80°
+/// delta at α = 25° is periodic after one cycle: C_lp,eq of the second and third cycles agree
+/// to four digits at A = 5° and at A = 25° (k = 0.025; docs/unsteady.md, identification), while
+/// the first differs by 3 %.
+const CYCLES: usize = 2;
+
+/// The identification of one α: what the cache holds. It depends on the geometry, lattice,
+/// wake settings, α and design only, never on the rig, which enters the theory afterwards.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct Identified {
+    key: String,
+    alpha_deg: f64,
+    derivatives: IdentifiedDerivatives,
+    /// The lattice's reference area and span in the case's units (for the written table).
+    reference_area: f64,
+    reference_span: f64,
+}
 
 /// One α of the result.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, Serialize)]
 struct Row {
     alpha_deg: f64,
     #[serde(rename = "Cl_beta")]
@@ -44,16 +66,17 @@ struct Row {
     theory_stable: Option<bool>,
     /// Why no theory cycle is given.
     theory_note: Option<String>,
-    /// The lattice's reference area and span in the case's units (for the written table).
+    #[serde(skip)]
     reference_area: f64,
+    #[serde(skip)]
     reference_span: f64,
 }
 
-#[derive(Debug, Serialize, Deserialize)]
+/// The cache file: one entry per identified α, each with its own key, so that a rerun with more
+/// angles, another rig or other sweep keys recomputes only what changed.
+#[derive(Debug, Default, Serialize, Deserialize)]
 struct Stored {
-    key: String,
-    reduced_frequency: f64,
-    rows: Vec<Row>,
+    entries: Vec<Identified>,
 }
 
 /// FNV-1a, 64 bit: a stable hash of the case text and the design (std's hasher is not stable
@@ -71,6 +94,99 @@ fn fnv(parts: &[&[u8]]) -> String {
     format!("{h:016x}")
 }
 
+/// The cache key of one α: the built geometry, lattice and wake options (their `Debug` text, in
+/// which every number prints to round-trip precision), α, the design and the program version.
+fn key_of(setup: &crate::unsteady_cmd::Setup, alpha_deg: f64, k0: f64) -> String {
+    let l = &setup.lattice;
+    let text = format!(
+        "{:?}|{:?}|{:?}|alpha={alpha_deg:?}|k0={k0:?}|design={:?}|cycles={CYCLES}|v{}",
+        l.lattice(),
+        l.options(),
+        l.alpha(),
+        design(k0),
+        env!("CARGO_PKG_VERSION")
+    );
+    fnv(&[text.as_bytes()])
+}
+
+/// Check the α list and `k0`.
+fn check(alphas: &[f64], k0: f64) -> Result<(), String> {
+    if !(k0.is_finite() && k0 > 0.0 && k0 <= 1.0) {
+        return Err(format!(
+            "invalid --reduced-frequency = {k0}: expected k = Omega b / 2V in (0, 1] (the design also runs 2 k)"
+        ));
+    }
+    for &a in alphas {
+        if !(a.is_finite() && a > 0.0 && a < 89.0) {
+            return Err(format!(
+                "invalid alpha_deg = {a}: expected an angle in deg within (0, 89)"
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The identification at every α: from the cache in `out_dir` where an entry's key matches,
+/// otherwise computed (parallel over α, and over the design inside) and written back. Returns
+/// the rows with the theory on the case's rig, and how many came from the cache.
+fn identified_rows(
+    case: &Path,
+    text: &str,
+    alphas: &[f64],
+    k0: f64,
+    out_dir: Option<&Path>,
+) -> Result<(Vec<Row>, usize), String> {
+    let at = |e: String| format!("{}: {e}", case.display());
+    check(alphas, k0).map_err(at)?;
+    let cache_path = out_dir.map(|d| d.join("identified.json"));
+    let mut stored: Stored = cache_path
+        .as_ref()
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or_default();
+    let results: Vec<Result<(Row, Option<Identified>), String>> = alphas
+        .par_iter()
+        .map(|&a| {
+            crate::case::with_case_dir(case, || {
+                let (setup, rig) = setup_at(text, a)?;
+                let key = key_of(&setup, a, k0);
+                let hit = stored.entries.iter().find(|e| e.key == key).cloned();
+                let (id, fresh) = match hit {
+                    Some(e) => (e, false),
+                    None => (identify_one(&setup, a, k0, key)?, true),
+                };
+                let row = theory_row(&setup, rig, &id);
+                Ok((row, fresh.then_some(id)))
+            })
+        })
+        .collect();
+    let mut rows = Vec::with_capacity(alphas.len());
+    let mut fresh = Vec::new();
+    for r in results {
+        let (row, id) = r.map_err(at)?;
+        rows.push(row);
+        fresh.extend(id);
+    }
+    let cached = alphas.len() - fresh.len();
+    if let (Some(dir), Some(p)) = (out_dir, cache_path) {
+        if !fresh.is_empty() {
+            std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+            stored.entries.retain(|e| fresh.iter().all(|f| f.key != e.key));
+            stored.entries.extend(fresh);
+            let js = serde_json::to_string_pretty(&stored).map_err(|e| format!("json: {e}"))?;
+            std::fs::write(&p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        }
+        if cached > 0 {
+            eprintln!(
+                "note: {cached} of {} angles read from the cache {}",
+                alphas.len(),
+                p.display()
+            );
+        }
+    }
+    Ok((rows, cached))
+}
+
 /// Run the command; returns the text for stdout.
 pub fn identify(
     case: &Path,
@@ -83,57 +199,12 @@ pub fn identify(
     let at = |e: String| format!("{}: {e}", case.display());
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
-    let k0 = k_flag.unwrap_or(0.025);
-    if !(k0.is_finite() && k0 > 0.0 && k0 <= 2.0) {
-        return Err(format!(
-            "invalid --reduced-frequency = {k0}: expected k = Omega b / 2V in (0, 2]"
-        ));
-    }
-    for &a in &alphas {
-        if !(a.is_finite() && a > 0.0 && a < 89.0) {
-            return Err(at(format!(
-                "invalid alpha_deg = {a}: expected an angle in deg within (0, 89)"
-            )));
-        }
-    }
-    let key_text = format!("{alphas:?} k0={k0} cycles={CYCLES} v{}", env!("CARGO_PKG_VERSION"));
-    let key = fnv(&[text.as_bytes(), key_text.as_bytes()]);
-    let cached = out_dir
-        .map(|d| d.join("identified.json"))
-        .and_then(|p| std::fs::read_to_string(p).ok())
-        .and_then(|s| serde_json::from_str::<Stored>(&s).ok())
-        .filter(|s| s.key == key);
-    let from_cache = cached.is_some();
-    let rows = match cached {
-        Some(s) => s.rows,
-        None => {
-            // each α is an independent set of runs: parallel over α, and over the design inside
-            let results: Vec<Result<Row, String>> = alphas
-                .par_iter()
-                .map(|&a| crate::case::with_case_dir(case, || one_alpha(&text, a, k0)))
-                .collect();
-            results.into_iter().collect::<Result<Vec<_>, _>>().map_err(at)?
-        }
-    };
+    let k0 = k_flag.unwrap_or(DEFAULT_K0);
+    let (rows, _) = identified_rows(case, &text, &alphas, k0, out_dir)?;
     if let Some(dir) = out_dir {
-        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
-        let stored = Stored {
-            key: key.clone(),
-            reduced_frequency: k0,
-            rows: rows.clone(),
-        };
-        let js = serde_json::to_string_pretty(&stored).map_err(|e| format!("json: {e}"))?;
-        let p = dir.join("identified.json");
-        std::fs::write(&p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
         let p = dir.join("identified.toml");
-        let t = table_case(&raw, &rows, &key, case)?;
+        let t = table_case(&raw, &rows, case, None)?;
         std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
-    }
-    if from_cache {
-        eprintln!(
-            "note: read from the cache {} (key {key})",
-            out_dir.map_or(String::new(), |d| d.join("identified.json").display().to_string())
-        );
     }
     if json {
         return serde_json::to_string(&rows)
@@ -143,15 +214,21 @@ pub fn identify(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "{}: Eqs. 2-3 identified from forced-roll cycles (k0 = {k0}: A = 5, 15, 25 deg at k0 and 15 deg at k0/2)",
+        "{}: Eqs. 2-3 identified from forced-roll cycles (k0 = {k0}: {DESIGN_TEXT})",
         raw.name.as_deref().unwrap_or("unsteady case")
     );
+    s.push_str(&rows_table(&rows));
+    Ok(s)
+}
+
+fn rows_table(rows: &[Row]) -> String {
+    let mut s = String::new();
     let _ = writeln!(
         s,
         "{:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10} {:>9} {:>7}",
         "alpha", "Cl_beta", "Cl_p0", "Cl_pbeta", "Cl_pp", "resid", "theory A", "P s", "stable"
     );
-    for r in &rows {
+    for r in rows {
         let _ = writeln!(
             s,
             "{:>7.2} {:>9.4} {:>9.4} {:>9.3} {:>9.2} {:>9.1e} {:>10} {:>9} {:>7}",
@@ -175,30 +252,56 @@ pub fn identify(
             r.theory_note.as_deref().unwrap_or("")
         );
     }
-    Ok(s)
+    s
 }
 
-fn one_alpha(text: &str, alpha_deg: f64, k0: f64) -> Result<Row, String> {
-    // the free-roll reading gives the rig's inertia when the case has one; otherwise identify only
-    let (setup, rig) = match parse(text, Some("free-roll"), Some(alpha_deg)) {
-        Ok(s) => (s, true),
-        Err(_) => (parse(text, Some("impulsive"), Some(alpha_deg))?, false),
-    };
+/// The case at one α: the free-roll reading when the case has a rig (its inertia gives the
+/// theory's C1), otherwise the impulsive one (identification only).
+fn setup_at(text: &str, alpha_deg: f64) -> Result<(crate::unsteady_cmd::Setup, bool), String> {
+    match parse(text, Some("free-roll"), Some(alpha_deg)) {
+        Ok(s) => Ok((s, true)),
+        Err(_) => Ok((parse(text, Some("impulsive"), Some(alpha_deg))?, false)),
+    }
+}
+
+fn identify_one(
+    setup: &crate::unsteady_cmd::Setup,
+    alpha_deg: f64,
+    k0: f64,
+    key: String,
+) -> Result<Identified, String> {
     let l = &setup.lattice;
-    let id: IdentifiedDerivatives = l
+    let derivatives = l
         .identify(&design(k0), CYCLES)
         .map_err(|e| format!("identify at alpha {alpha_deg} deg: {e}"))?;
     let (s_ref, b_ref, _) = l.lattice().reference();
     let c_r = l.lattice().root_chord();
-    let time_unit_s = setup.time_unit_s;
+    Ok(Identified {
+        key,
+        alpha_deg,
+        derivatives,
+        reference_area: s_ref * c_r * c_r,
+        reference_span: b_ref * c_r,
+    })
+}
+
+fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) -> Row {
+    let d = &id.derivatives;
+    let (_, b_ref, _) = setup.lattice.lattice().reference();
     let (mut amp, mut per, mut stable, mut note) = (None, None, None, None);
     match (&setup.motion, rig) {
-        (Motion::FreeRoll(f), true) => match id.first_order_cycle(f.c1, alpha_deg.to_radians(), b_ref) {
+        (Motion::FreeRoll(f), true) => match d.first_order_cycle(f.c1, id.alpha_deg.to_radians(), b_ref) {
             Some(c) => match c.amplitude {
                 Some(a) => {
                     amp = Some(a.to_degrees());
-                    per = time_unit_s.map(|u| 2.0 * std::f64::consts::PI / c.omega * u);
+                    per = setup.time_unit_s.map(|u| 2.0 * std::f64::consts::PI / c.omega * u);
                     stable = Some(c.stable);
+                    if a > std::f64::consts::FRAC_PI_2 {
+                        note = Some(format!(
+                            "the first-order amplitude {:.0} deg is beyond 90 deg: no bounded wing rock (the wing rolls over), and far outside the design's 5-25 deg",
+                            a.to_degrees()
+                        ));
+                    }
                 }
                 None => note = Some("no limit cycle: the equivalent damping has no positive zero".into()),
             },
@@ -206,26 +309,26 @@ fn one_alpha(text: &str, alpha_deg: f64, k0: f64) -> Result<Row, String> {
         },
         _ => note = Some("no theory cycle: the case has no [mass] Ixx, flight.speed and flight.density".into()),
     }
-    Ok(Row {
-        alpha_deg,
-        cl_beta: id.cl_beta,
-        cl_p0: id.cl_p0,
-        cl_pbeta: id.cl_pbeta,
-        cl_pp: id.cl_pp,
-        damping_residual: id.damping_residual,
-        stiffness_residual: id.stiffness_residual,
+    Row {
+        alpha_deg: id.alpha_deg,
+        cl_beta: d.cl_beta,
+        cl_p0: d.cl_p0,
+        cl_pbeta: d.cl_pbeta,
+        cl_pp: d.cl_pp,
+        damping_residual: d.damping_residual,
+        stiffness_residual: d.stiffness_residual,
         theory_amplitude_deg: amp,
         theory_period_s: per,
         theory_stable: stable,
         theory_note: note,
-        reference_area: s_ref * c_r * c_r,
-        reference_span: b_ref * c_r,
-    })
+        reference_area: id.reference_area,
+        reference_span: id.reference_span,
+    }
 }
 
 /// The identified table as a case for `wingrock predict` and `wingrock sweep` (the user-data
 /// derivative-table path), with the rig of the source case.
-fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path) -> Result<String, String> {
+fn table_case(raw: &IdentifySource, rows: &[Row], case: &Path, extra: Option<&str>) -> Result<String, String> {
     let mut rows: Vec<&Row> = rows.iter().collect();
     rows.sort_by(|a, b| a.alpha_deg.total_cmp(&b.alpha_deg));
     // the reference values come with the identified rows: no lattice is built again for them
@@ -242,7 +345,7 @@ fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path) -> Res
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "# Derivatives of Eqs. 2-3 identified from forced-roll cycles of the unsteady lattice by\n# `wingrock identify {}` (cache key {key}). Run it with `wingrock predict` or `wingrock sweep`.",
+        "# Derivatives of Eqs. 2-3 identified from forced-roll cycles of the unsteady lattice by\n# `wingrock identify {}` ({DESIGN_TEXT}, k0 per the run). Run it with `wingrock predict` or\n# `wingrock sweep`.",
         case.file_name()
             .map_or(String::new(), |n| n.to_string_lossy().into_owned())
     );
@@ -280,5 +383,261 @@ fn table_case(raw: &IdentifySource, rows: &[Row], key: &str, case: &Path) -> Res
     let _ = writeln!(s, "Cl_pbeta = {}", list(&|r| r.cl_pbeta));
     let _ = writeln!(s, "Cl_pp = {}", list(&|r| r.cl_pp));
     let _ = writeln!(s, "[model]\ndof = 1");
+    if let Some(x) = extra {
+        s.push_str(x);
+    }
     Ok(s)
+}
+
+/// The free-to-roll confirmation of one α (`[sweep] free_roll = true`): the lattice's own free
+/// roll on the case's rig. `amplitude_deg` and `period_s` are given only for a settled limit
+/// cycle; for a run that grew, decayed or did not settle, the last measured cycle is reported
+/// under its own name, never as the answer.
+#[derive(Debug, Clone, Serialize)]
+struct FreeRollRow {
+    alpha_deg: f64,
+    /// "limit_cycle", "decays", "diverges" (passed 90°), "unsettled" (budget spent) or "error".
+    status: &'static str,
+    amplitude_deg: Option<f64>,
+    period_s: Option<f64>,
+    /// The last measured cycle when it is not a settled limit cycle.
+    last_cycle_amplitude_deg: Option<f64>,
+    last_cycle_period_s: Option<f64>,
+    /// Relative amplitude change over the last measured cycle (> 0 growing).
+    last_cycle_growth: Option<f64>,
+    /// Free-roll time run, c_r / V.
+    time: f64,
+    /// Why the run stopped early (errors only).
+    reason: Option<String>,
+}
+
+fn free_roll_one(case: &Path, text: &str, alpha_deg: f64) -> FreeRollRow {
+    let mut row = FreeRollRow {
+        alpha_deg,
+        status: "error",
+        amplitude_deg: None,
+        period_s: None,
+        last_cycle_amplitude_deg: None,
+        last_cycle_period_s: None,
+        last_cycle_growth: None,
+        time: 0.0,
+        reason: None,
+    };
+    let setup = match crate::case::with_case_dir(case, || parse(text, Some("free-roll"), Some(alpha_deg))) {
+        Ok(s) => s,
+        Err(e) => {
+            row.reason = Some(e);
+            return row;
+        }
+    };
+    match setup.lattice.run(&setup.motion, 0.0, None) {
+        Ok(out) => {
+            row.status = crate::unsteady_cmd::status_name(out.status);
+            row.time = out.history.time.last().copied().unwrap_or(0.0);
+            if let Some(c) = out.cycle {
+                let per = setup.time_unit_s.map(|u| c.period * u);
+                if out.status == wingrock_unsteady::RunStatus::LimitCycle {
+                    row.amplitude_deg = Some(c.amplitude.to_degrees());
+                    row.period_s = per;
+                } else {
+                    row.last_cycle_amplitude_deg = Some(c.amplitude.to_degrees());
+                    row.last_cycle_period_s = per;
+                    row.last_cycle_growth = Some(c.amplitude_change);
+                }
+            }
+        }
+        Err(e) => row.reason = Some(format!("free roll at alpha {alpha_deg} deg: {e}")),
+    }
+    row
+}
+
+/// `wingrock sweep` of a case with `[model] aero = "unsteady"`: per α the identification (from
+/// the cache in `out` where it holds the α), the paper's theory on the identified table through
+/// the ordinary sweep (so its keys, files and plots are those of any sweep), and with
+/// `[sweep] free_roll = true` a free-to-roll run of the same lattice, added to each `--json`
+/// object as `free_roll` and written to `free_roll.csv` with a plot of both amplitudes.
+pub(crate) fn unsteady_sweep(
+    path: &Path,
+    text: &str,
+    us: &wingrock_case::UnsteadySweep,
+    out: Option<&Path>,
+    json: bool,
+    csv_out: bool,
+) -> Result<crate::output::Report, String> {
+    let at = |e: String| format!("{}: {e}", path.display());
+    if let Some(dir) = out {
+        crate::sweep_cmd::check_out_dir(dir)?;
+    }
+    let raw = IdentifySource::parse(text).map_err(|e| at(e.to_string()))?;
+    let (rows, _) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
+    if let Some(dir) = out {
+        let p = dir.join("identified.toml");
+        let t = table_case(&raw, &rows, path, None)?;
+        std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    }
+    // the theory: the identified table through the ordinary sweep
+    let table = table_case(&raw, &rows, path, None)?;
+    let case =
+        wingrock_case::SweepCase::parse(&table, "identified").map_err(|e| at(format!("the identified table: {e}")))?;
+    let result =
+        wingrock_sweep::run(&case.spec, crate::sweep_cmd::progress()?.as_ref()).map_err(|e| at(e.to_string()))?;
+    let mut report = crate::sweep_cmd::finish(path, &case, &result, out, json, csv_out)?;
+    if !us.free_roll {
+        if !json && !csv_out {
+            report.text.push_str(&rows_table(&rows));
+        }
+        return Ok(report);
+    }
+    let free: Vec<FreeRollRow> = us
+        .alphas_deg
+        .par_iter()
+        .map(|&a| free_roll_one(path, text, a))
+        .collect();
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
+    let attach = |v: &mut serde_json::Value| -> Result<(), String> {
+        for obj in v.as_array_mut().into_iter().flatten() {
+            let a = obj["alpha_deg"].as_f64().unwrap_or(f64::NAN);
+            if let Some(f) = free.iter().find(|f| near(f.alpha_deg, a)) {
+                obj["free_roll"] = serde_json::to_value(f).map_err(|e| format!("json: {e}"))?;
+            }
+        }
+        Ok(())
+    };
+    if json {
+        let mut v: serde_json::Value = serde_json::from_str(&report.text).map_err(|e| format!("json: {e}"))?;
+        attach(&mut v)?;
+        report.text = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
+    }
+    if let Some(dir) = out {
+        let p = dir.join("results.json");
+        if let Ok(s) = std::fs::read_to_string(&p) {
+            let mut v: serde_json::Value = serde_json::from_str(&s).map_err(|e| format!("json: {e}"))?;
+            attach(&mut v)?;
+            let s = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
+            std::fs::write(&p, s).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        }
+        write_free_roll(dir, raw.name.as_deref().unwrap_or("unsteady sweep"), &rows, &free)?;
+    }
+    if !json && !csv_out {
+        report.text.push_str(&rows_table(&rows));
+        report.text.push_str(&free_roll_table(&free));
+    }
+    Ok(report)
+}
+
+fn free_roll_table(free: &[FreeRollRow]) -> String {
+    let mut s = String::from("free to roll (the lattice's own motion on the rig):\n");
+    let _ = writeln!(
+        s,
+        "{:>7} {:>12} {:>8} {:>8} {:>16} {:>10}",
+        "alpha", "status", "A deg", "P s", "last A deg, P s", "growth"
+    );
+    let f = |x: Option<f64>, p: usize| x.map_or("-".to_string(), |v| format!("{v:.p$}"));
+    for r in free {
+        let last = match (r.last_cycle_amplitude_deg, r.last_cycle_period_s) {
+            (Some(a), Some(p)) => format!("{a:.1}, {p:.3}"),
+            (Some(a), None) => format!("{a:.1}"),
+            _ => "-".into(),
+        };
+        let _ = writeln!(
+            s,
+            "{:>7.2} {:>12} {:>8} {:>8} {:>16} {:>10}",
+            r.alpha_deg,
+            r.status,
+            f(r.amplitude_deg, 2),
+            f(r.period_s, 3),
+            last,
+            r.last_cycle_growth.map_or("-".into(), |g| format!("{g:+.3}"))
+        );
+    }
+    for r in free.iter().filter(|r| r.reason.is_some()) {
+        let _ = writeln!(s, "  alpha {:.2}: {}", r.alpha_deg, r.reason.as_deref().unwrap_or(""));
+    }
+    s
+}
+
+/// `free_roll.csv` and `amplitude_theory_vs_free_roll.svg` / `period_…svg`: the theory's
+/// first-order cycle and the lattice's free roll on the same axes.
+fn write_free_roll(dir: &Path, name: &str, rows: &[Row], free: &[FreeRollRow]) -> Result<(), String> {
+    use crate::plots::{Chart, Curve, Stroke, chart};
+    let mut csv = String::from(
+        "alpha_deg,status,amplitude_deg,period_s,last_cycle_amplitude_deg,last_cycle_period_s,last_cycle_growth,time,theory_amplitude_deg,theory_period_s\n",
+    );
+    let o = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
+    for f in free {
+        let t = rows.iter().find(|r| r.alpha_deg == f.alpha_deg);
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{},{},{}",
+            f.alpha_deg,
+            f.status,
+            o(f.amplitude_deg),
+            o(f.period_s),
+            o(f.last_cycle_amplitude_deg),
+            o(f.last_cycle_period_s),
+            o(f.last_cycle_growth),
+            f.time,
+            o(t.and_then(|t| t.theory_amplitude_deg)),
+            o(t.and_then(|t| t.theory_period_s))
+        );
+    }
+    let p = dir.join("free_roll.csv");
+    std::fs::write(&p, csv).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    for (file, title, y, theory, lattice, last) in [
+        (
+            "amplitude_theory_vs_free_roll.svg",
+            "Wing-rock amplitude: theory on the identified derivatives and the lattice's free roll",
+            "amplitude, deg",
+            rows.iter()
+                .map(|r| (r.alpha_deg, r.theory_amplitude_deg.unwrap_or(f64::NAN)))
+                .collect::<Vec<_>>(),
+            free.iter()
+                .map(|f| (f.alpha_deg, f.amplitude_deg.unwrap_or(f64::NAN)))
+                .collect::<Vec<_>>(),
+            free.iter()
+                .map(|f| (f.alpha_deg, f.last_cycle_amplitude_deg.unwrap_or(f64::NAN)))
+                .collect::<Vec<_>>(),
+        ),
+        (
+            "period_theory_vs_free_roll.svg",
+            "Wing-rock period: theory on the identified derivatives and the lattice's free roll",
+            "period, s",
+            rows.iter()
+                .map(|r| (r.alpha_deg, r.theory_period_s.unwrap_or(f64::NAN)))
+                .collect(),
+            free.iter()
+                .map(|f| (f.alpha_deg, f.period_s.unwrap_or(f64::NAN)))
+                .collect(),
+            free.iter()
+                .map(|f| (f.alpha_deg, f.last_cycle_period_s.unwrap_or(f64::NAN)))
+                .collect(),
+        ),
+    ] {
+        let curves = [
+            Curve::new("theory (Eq. 9 on the identified Eqs. 2-3)", theory, Stroke::Solid, 0),
+            Curve::new("free roll: settled limit cycle", lattice, Stroke::Filled, 1),
+            Curve::new(
+                "free roll: last cycle of a run that grew, decayed or did not settle",
+                last,
+                Stroke::Filled,
+                7,
+            ),
+        ];
+        let svg = chart(
+            &Chart {
+                title,
+                x_label: "angle of attack, deg",
+                y_label: y,
+                y_zero: true,
+                x_zero: false,
+                subtitle: name,
+                headroom: 0.25,
+                empty_note: "no cycle from the theory or the free roll",
+            },
+            &curves,
+        )?;
+        let p = dir.join(file);
+        std::fs::write(&p, svg).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    }
+    Ok(())
 }

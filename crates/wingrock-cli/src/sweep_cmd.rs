@@ -492,6 +492,10 @@ fn reading_name(r: Reading) -> &'static str {
 
 /// `wingrock sweep`.
 pub fn sweep(path: &Path, out: Option<&Path>, json: bool, csv_out: bool) -> Result<Report, String> {
+    let text = crate::case::read_case_text(path)?;
+    if let Some(us) = wingrock_case::UnsteadySweep::detect(&text).map_err(|e| format!("{}: {e}", path.display()))? {
+        return crate::identify_cmd::unsteady_sweep(path, &text, &us, out, json, csv_out);
+    }
     let case = crate::case::load(path, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
         check_out_dir(dir)?;

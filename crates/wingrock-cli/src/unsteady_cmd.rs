@@ -21,6 +21,17 @@ pub(crate) struct Setup {
     pub(crate) time_unit_s: Option<f64>,
 }
 
+/// The JSON name of a run's status.
+pub(crate) fn status_name(s: RunStatus) -> &'static str {
+    match s {
+        RunStatus::Completed => "completed",
+        RunStatus::LimitCycle => "limit_cycle",
+        RunStatus::Decays => "decays",
+        RunStatus::Diverges => "diverges",
+        RunStatus::Unsettled => "unsettled",
+    }
+}
+
 /// Parse case text and build its lattice and motion (`wingrock identify` at each α); the notes
 /// are dropped.
 pub(crate) fn parse(text: &str, motion: Option<&str>, alpha_deg: Option<f64>) -> Result<Setup, String> {
@@ -181,13 +192,7 @@ fn summary(s: &Setup, out: &RunOutcome) -> String {
         if o.leading_edge_separation { "on" } else { "off" },
         out.stats.steps
     );
-    let status = match out.status {
-        RunStatus::Completed => "completed",
-        RunStatus::LimitCycle => "limit_cycle",
-        RunStatus::Decays => "decays",
-        RunStatus::Diverges => "diverges",
-        RunStatus::Unsettled => "unsettled",
-    };
+    let status = status_name(out.status);
     t += &format!("status: {status}\n");
     if let Some(c) = out.cycle {
         let label = if out.status == RunStatus::LimitCycle {

@@ -183,3 +183,85 @@ fn identify_writes_a_table_case_that_predict_runs_and_reruns_from_the_cache() {
     );
     assert_eq!(first.stdout, second.stdout);
 }
+
+/// `[model] aero = "unsteady"` in a sweep: the identification, the theory through the ordinary
+/// sweep (its JSON keys are those of any sweep), and with `[sweep] free_roll = true` a
+/// `free_roll` object per α; a rerun reads the identification from the cache and answers the
+/// same, bit for bit.
+#[test]
+fn unsteady_sweep_identifies_predicts_and_confirms_by_free_roll() {
+    let text = SMALL.replace("alpha_deg = 20.0", "alpha_deg = [20.0, 30.0]")
+        + "max_time = 40.0\n[model]\naero = \"unsteady\"\n[sweep]\nfree_roll = true\n";
+    let path = temp_case("unsteady_sweep_small", &text);
+    let dir = path.with_extension("out");
+    let _ = std::fs::remove_dir_all(&dir);
+    let args = [
+        "sweep",
+        path.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ];
+    let first = run(&args);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&first.stdout).unwrap();
+    let points = v.as_array().unwrap();
+    assert_eq!(points.len(), 2);
+    // the theory's keys are those of a derivative-table sweep of the identified table
+    let table = run_json(&["sweep", dir.join("identified.toml").to_str().unwrap(), "--json"]);
+    for (p, t) in points.iter().zip(table.as_array().unwrap()) {
+        let mut keys: Vec<&String> = p.as_object().unwrap().keys().filter(|k| *k != "free_roll").collect();
+        let mut tkeys: Vec<&String> = t.as_object().unwrap().keys().collect();
+        keys.sort();
+        tkeys.sort();
+        assert_eq!(keys, tkeys);
+        assert_eq!(p["status"], t["status"], "{p}");
+        let f = &p["free_roll"];
+        let status = f["status"].as_str().unwrap();
+        assert!(
+            ["limit_cycle", "decays", "diverges", "unsettled"].contains(&status),
+            "{f}"
+        );
+        // a number only for a settled cycle, never for a run that grew or decayed
+        assert_eq!(f["amplitude_deg"].is_number(), status == "limit_cycle", "{f}");
+    }
+    for file in [
+        "results.csv",
+        "results.json",
+        "identified.json",
+        "free_roll.csv",
+        "amplitude_theory_vs_free_roll.svg",
+    ] {
+        assert!(dir.join(file).exists(), "{file}");
+    }
+    let second = run(&args);
+    assert!(second.status.success());
+    assert!(
+        String::from_utf8_lossy(&second.stderr).contains("2 of 2 angles read from the cache"),
+        "{}",
+        String::from_utf8_lossy(&second.stderr)
+    );
+    assert_eq!(first.stdout, second.stdout);
+}
+
+/// The unsteady sweep's keys are errors where they cannot be honoured.
+#[test]
+fn unsteady_sweep_keys_are_checked() {
+    for (extra, key) in [
+        ("[model]\naero = \"unsteady\"\nreading = \"paper\"\n", "model.reading"),
+        ("[model]\naero = \"unsteady\"\ndof = 3\n", "model.dof"),
+        (
+            "[model]\naero = \"unsteady\"\n[sweep]\nspeeds = [40.0]\n",
+            "sweep.speeds",
+        ),
+        ("[sweep]\nfree_roll = true\n", "sweep.free_roll"),
+    ] {
+        // units given, so that the steady sweep's own first check passes and the key is reached
+        let path = temp_case("unsteady_sweep_bad", &format!("units = \"US\"\n{SMALL}{extra}"));
+        let out = run(&["sweep", path.to_str().unwrap()]);
+        assert!(!out.status.success(), "{extra}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.contains(key), "{extra}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
+}

@@ -440,7 +440,7 @@ fn main() -> R<()> {
         // 5. forced roll
         let _ = writeln!(
             md,
-            "### 5. Forced roll of the 80° delta: stiffness and damping from the loop\n"
+            "### 5. Forced roll of the 80° and 76° deltas: stiffness and damping from the loop\n"
         );
         let _ = writeln!(
             md,
@@ -448,48 +448,51 @@ fn main() -> R<()> {
         );
         let _ = writeln!(
             md,
-            "| α deg | C_lφ | C_lp,eq (unsteady, separated) | C_lp,eq separated, A = 15° | C_lp,eq separated, A = 25° | C_lp,eq (unsteady, attached) | C_lp quasi-steady potential |\n|---|---|---|---|---|---|---|"
+            "| wing | α deg | C_lφ | C_lp,eq (unsteady, separated) | C_lp,eq separated, A = 15° | C_lp,eq separated, A = 25° | C_lp,eq (unsteady, attached) | C_lp quasi-steady potential |\n|---|---|---|---|---|---|---|---|"
         );
-        let model = AeroModel::new(g80.clone(), &spec, &SolverOptions::default())?;
-        for alpha in [20.0f64, 25.0, 30.0] {
-            let a = alpha.to_radians();
-            let sep = forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, 5.0, 3);
-            let att = forced(
-                &UnsteadyLattice::new(
-                    &g80,
-                    &spec,
-                    a,
-                    UnsteadyOptions {
-                        leading_edge_separation: false,
-                        ..d
-                    },
-                )?,
-                0.025,
-                5.0,
-                3,
-            )?;
-            let qs = model.derivatives(a, 0.0)?.body.cl_p;
-            let big = |amp: f64| -> R<String> {
-                Ok(match forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, amp, 3) {
-                    Ok((_, c)) => format!("{c:+.3}"),
-                    Err(e) => format!("stopped: {e}"),
-                })
-            };
-            let (c15, c25) = (big(15.0)?, big(25.0)?);
-            match sep {
-                Ok((k, c)) => {
-                    let _ = writeln!(
-                        md,
-                        "| {alpha} | {k:.4} | {c:+.3} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
-                        att.1
-                    );
-                }
-                Err(e) => {
-                    let _ = writeln!(
-                        md,
-                        "| {alpha} | — | stopped: {e} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
-                        att.1
-                    );
+        for sweep in [80.0, 76.0] {
+            let g80 = delta(sweep)?;
+            let model = AeroModel::new(g80.clone(), &spec, &SolverOptions::default())?;
+            for alpha in [20.0f64, 25.0, 30.0] {
+                let a = alpha.to_radians();
+                let sep = forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, 5.0, 3);
+                let att = forced(
+                    &UnsteadyLattice::new(
+                        &g80,
+                        &spec,
+                        a,
+                        UnsteadyOptions {
+                            leading_edge_separation: false,
+                            ..d
+                        },
+                    )?,
+                    0.025,
+                    5.0,
+                    3,
+                )?;
+                let qs = model.derivatives(a, 0.0)?.body.cl_p;
+                let big = |amp: f64| -> R<String> {
+                    Ok(match forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, amp, 3) {
+                        Ok((_, c)) => format!("{c:+.3}"),
+                        Err(e) => format!("stopped: {e}"),
+                    })
+                };
+                let (c15, c25) = (big(15.0)?, big(25.0)?);
+                match sep {
+                    Ok((k, c)) => {
+                        let _ = writeln!(
+                            md,
+                            "| {sweep}° | {alpha} | {k:.4} | {c:+.3} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
+                            att.1
+                        );
+                    }
+                    Err(e) => {
+                        let _ = writeln!(
+                            md,
+                            "| {sweep}° | {alpha} | — | stopped: {e} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
+                            att.1
+                        );
+                    }
                 }
             }
         }

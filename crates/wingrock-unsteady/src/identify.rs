@@ -21,10 +21,10 @@
 use crate::error::UnsteadyError;
 use crate::motion::{ForcedRoll, Motion};
 use crate::run::UnsteadyLattice;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// The first harmonic of the rolling moment over the last cycle of a forced roll.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CycleResponse {
     /// Roll amplitude $A$, rad.
     pub amplitude: f64,
@@ -37,7 +37,7 @@ pub struct CycleResponse {
 }
 
 /// The derivatives of Eqs. 2–3 fitted to a design of cycles.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct IdentifiedDerivatives {
     /// $C_{l_\beta}$ per rad: the mean of the cycles' in-phase coefficients.
     pub cl_beta: f64,
