@@ -66,6 +66,17 @@ struct Row {
     theory_stable: Option<bool>,
     /// Why no theory cycle is given.
     theory_note: Option<String>,
+    /// The second reduced-order candidate: Nayfeh, Elzebda & Mook's polynomial
+    /// $C_l = a_1\phi + a_2\phi' + a_3\phi^3 + a_4\phi^2\phi' + a_5\phi\phi'^2$ ($\phi' = pc_r/V$)
+    /// fitted to the same cycles, and its RMS misfit in C_l.
+    polynomial_a: [f64; 5],
+    polynomial_residual: f64,
+    /// The polynomial's cycle on the rig by quadrature averaging (`wingrock_solver::predict_roll`);
+    /// null with its reason in `polynomial_note` when it has none.
+    polynomial_amplitude_deg: Option<f64>,
+    polynomial_period_s: Option<f64>,
+    polynomial_stable: Option<bool>,
+    polynomial_note: Option<String>,
     #[serde(skip)]
     reference_area: f64,
     #[serde(skip)]
@@ -99,7 +110,7 @@ fn fnv(parts: &[&[u8]]) -> String {
 fn key_of(setup: &crate::unsteady_cmd::Setup, alpha_deg: f64, k0: f64) -> String {
     let l = &setup.lattice;
     let text = format!(
-        "{:?}|{:?}|{:?}|alpha={alpha_deg:?}|k0={k0:?}|design={:?}|cycles={CYCLES}|v{}",
+        "{:?}|{:?}|{:?}|alpha={alpha_deg:?}|k0={k0:?}|design={:?}|cycles={CYCLES}|fits=eq3+polynomial|v{}",
         l.lattice(),
         l.options(),
         l.alpha(),
@@ -244,6 +255,35 @@ fn rows_table(rows: &[Row]) -> String {
                 .map_or("-".into(), |b| if b { "yes" } else { "no" }.to_string()),
         );
     }
+    let _ = writeln!(
+        s,
+        "polynomial candidate (Nayfeh-Elzebda-Mook form, phi' = p c_r/V):\n{:>7} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>10} {:>9}",
+        "alpha", "a1", "a2", "a3", "a4", "a5", "resid", "poly A", "P s"
+    );
+    for r in rows {
+        let a = r.polynomial_a;
+        let _ = writeln!(
+            s,
+            "{:>7.2} {:>9.4} {:>9.4} {:>9.4} {:>9.3} {:>9.3} {:>9.1e} {:>10} {:>9}",
+            r.alpha_deg,
+            a[0],
+            a[1],
+            a[2],
+            a[3],
+            a[4],
+            r.polynomial_residual,
+            r.polynomial_amplitude_deg.map_or("-".into(), |a| format!("{a:.2}")),
+            r.polynomial_period_s.map_or("-".into(), |p| format!("{p:.3}")),
+        );
+    }
+    for r in rows.iter().filter(|r| r.polynomial_note.is_some()) {
+        let _ = writeln!(
+            s,
+            "  alpha {:.2} (polynomial): {}",
+            r.alpha_deg,
+            r.polynomial_note.as_deref().unwrap_or("")
+        );
+    }
     for r in rows.iter().filter(|r| r.theory_note.is_some()) {
         let _ = writeln!(
             s,
@@ -309,7 +349,45 @@ fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) ->
         },
         _ => note = Some("no theory cycle: the case has no [mass] Ixx, flight.speed and flight.density".into()),
     }
+    let pf = &d.polynomial;
+    let (mut p_amp, mut p_per, mut p_stable, mut p_note) = (None, None, None, None);
+    match (&setup.motion, rig) {
+        (Motion::FreeRoll(f), true) => {
+            // φ'' = C1 C_l with time in c_r/V: the polynomial roll model of wingrock-dynamics
+            let c1 = f.c1;
+            let model = wingrock_dynamics::PolynomialRoll {
+                phi: c1 * pf.a[0],
+                phi_dot: c1 * pf.a[1],
+                phi3: c1 * pf.a[2],
+                absphi_phidot: 0.0,
+                absphidot_phidot: 0.0,
+                phi2_phidot: c1 * pf.a[3],
+                phi_phidot2: c1 * pf.a[4],
+            };
+            match wingrock_solver::predict_roll(&model) {
+                Ok(p) => match &p.outcome {
+                    wingrock_solver::Outcome::LimitCycles(c) => {
+                        let c = wingrock_solver::principal(c).unwrap_or(&c[0]);
+                        p_amp = Some(c.amplitude.to_degrees());
+                        p_per = setup.time_unit_s.map(|u| c.period * u);
+                        p_stable = Some(c.stable);
+                    }
+                    wingrock_solver::Outcome::NoLimitCycle { reason } => {
+                        p_note = Some(format!("no limit cycle: {reason}"))
+                    }
+                },
+                Err(e) => p_note = Some(e.to_string()),
+            }
+        }
+        _ => p_note = Some("no cycle: the case has no rig".into()),
+    }
     Row {
+        polynomial_a: pf.a,
+        polynomial_residual: pf.residual,
+        polynomial_amplitude_deg: p_amp,
+        polynomial_period_s: p_per,
+        polynomial_stable: p_stable,
+        polynomial_note: p_note,
         alpha_deg: id.alpha_deg,
         cl_beta: d.cl_beta,
         cl_p0: d.cl_p0,

@@ -582,7 +582,7 @@ fn main() -> R<()> {
         let _ = writeln!(md, "\n### 7. Free to roll: the 80° and 76° deltas\n");
         let _ = writeln!(
             md,
-            "The representative free-to-roll model (fixtures): c_r = 1 ft, I_xx = 2.7e-4 slug ft² for the 80° delta and 2.7e-4 (b76/b80)³ = 7.6e-4 for the 76°, V = 50 ft/s, ρ = 0.002377 slug/ft³, moment reference 0.6 c_r, no bearing friction; released from φ0 = 5° after a 5 c_r/V hold, budget 1500 c_r/V. Nondimensional inertia: φ'' = C1 C_l − C2 φ' with time in c_r/V, C1 = ρSbc_r²/2I_xx.\n"
+            "The representative free-to-roll model (fixtures): c_r = 1 ft, I_xx = 2.7e-4 slug ft² for the 80° delta and 2.7e-4 (b76/b80)³ = 7.6e-4 for the 76°, V = 50 ft/s, ρ = 0.002377 slug/ft³, moment reference 0.6 c_r, no bearing friction; released from φ0 = 5° after a 5 c_r/V hold, budget 600 c_r/V (12 s at 50 ft/s, as in the unsteady sweep fixtures). Nondimensional inertia: φ'' = C1 C_l − C2 φ' with time in c_r/V, C1 = ρSbc_r²/2I_xx.\n"
         );
         let _ = writeln!(
             md,
@@ -607,7 +607,7 @@ fn main() -> R<()> {
                 let (s, b, _) = l.lattice().reference();
                 let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s, b, 1.0)?;
                 let mut fr = FreeRoll::new(5f64.to_radians(), inertia);
-                fr.max_time = 1500.0;
+                fr.max_time = 600.0;
                 match l.run(&Motion::FreeRoll(fr), 0.0, None) {
                     Ok(out) => {
                         let c = out.cycle;

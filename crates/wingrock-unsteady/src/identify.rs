@@ -54,6 +54,95 @@ pub struct IdentifiedDerivatives {
     pub stiffness_residual: f64,
     /// The cycles the fit used.
     pub design: Vec<CycleResponse>,
+    /// The rolling-moment polynomial of Nayfeh, Elzebda & Mook fitted to the same cycles'
+    /// samples (a reduced-order candidate beside Eqs. 2–3; [`fit_polynomial`]).
+    pub polynomial: PolynomialFit,
+}
+
+/// The literature's rolling-moment polynomial (docs/theory.md §2.1)
+/// $C_l = a_1\phi + a_2\phi' + a_3\phi^3 + a_4\phi^2\phi' + a_5\phi\phi'^2$, with
+/// $\phi' = d\phi/d(tV/c_r) = pc_r/V$, fitted by least squares to sampled forced-roll cycles.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PolynomialFit {
+    /// $a_1 \ldots a_5$ (per rad, per unit $\phi'$, and their products).
+    pub a: [f64; 5],
+    /// RMS misfit over the samples, in $C_l$.
+    pub residual: f64,
+    /// RMS of the fitted samples' $C_l$ (the scale of the residual).
+    pub cl_rms: f64,
+}
+
+/// Least-squares fit of the polynomial of [`PolynomialFit`] to samples `[φ, φ', C_l]` (rad, per
+/// $c_r/V$). The columns are scaled to unit RMS before the normal equations are solved by
+/// Gaussian elimination with partial pivoting; a design that cannot separate the five terms (for
+/// example cycles at one amplitude and one frequency) is refused.
+pub fn fit_polynomial(samples: &[[f64; 3]]) -> Result<PolynomialFit, UnsteadyError> {
+    let row = |s: &[f64; 3]| {
+        let (f, r) = (s[0], s[1]);
+        [f, r, f * f * f, f * f * r, f * r * r]
+    };
+    let n = samples.len();
+    let singular = |value: f64| UnsteadyError::InvalidInput {
+        field: "polynomial identification design",
+        value,
+        expected: "forced-roll cycles at three amplitudes or more and two frequencies (the five terms are not separable)",
+    };
+    if n < 5 {
+        return Err(singular(n as f64));
+    }
+    let mut scale = [0.0f64; 5];
+    for s in samples {
+        for (k, x) in row(s).iter().enumerate() {
+            scale[k] += x * x;
+        }
+    }
+    for sc in &mut scale {
+        *sc = (*sc / n as f64).sqrt();
+        if !(sc.is_finite() && *sc > 0.0) {
+            return Err(singular(*sc));
+        }
+    }
+    let mut m = [[0.0f64; 6]; 5];
+    for s in samples {
+        let x = row(s);
+        for i in 0..5 {
+            let xi = x[i] / scale[i];
+            for j in 0..5 {
+                m[i][j] += xi * x[j] / scale[j];
+            }
+            m[i][5] += xi * s[2];
+        }
+    }
+    let norm = m
+        .iter()
+        .map(|r| r[..5].iter().map(|v| v.abs()).sum::<f64>())
+        .fold(0.0, f64::max);
+    for c in 0..5 {
+        let p = (c..5)
+            .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
+            .unwrap_or(c);
+        m.swap(c, p);
+        // a pivot at round-off level of the scaled matrix: the terms are not separable
+        if !(m[c][c].abs() > 1e-10 * norm) {
+            return Err(singular(m[c][c]));
+        }
+        for r in 0..5 {
+            if r != c {
+                let f = m[r][c] / m[c][c];
+                for k in c..6 {
+                    m[r][k] -= f * m[c][k];
+                }
+            }
+        }
+    }
+    let mut a = [0.0f64; 5];
+    for i in 0..5 {
+        a[i] = m[i][5] / m[i][i] / scale[i];
+    }
+    let eval = |s: &[f64; 3]| row(s).iter().zip(&a).map(|(x, c)| x * c).sum::<f64>();
+    let residual = (samples.iter().map(|s| (eval(s) - s[2]).powi(2)).sum::<f64>() / n as f64).sqrt();
+    let cl_rms = (samples.iter().map(|s| s[2] * s[2]).sum::<f64>() / n as f64).sqrt();
+    Ok(PolynomialFit { a, residual, cl_rms })
 }
 
 /// The first-harmonic coefficients $(a_1, b_1)$ of `cl` on $\phi = A\cos\Omega t$ over one period
@@ -80,7 +169,11 @@ pub fn first_harmonic(samples: &[(f64, f64)], t0: f64, omega: f64) -> (f64, f64)
 /// Least-squares fit of Eq. 3's damping terms and the mean stiffness to a design of cycles at
 /// angle of attack `alpha` (rad). Needs three cycles or more whose $A$ and $A\bar\Omega$ vary
 /// independently.
-pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives, UnsteadyError> {
+pub fn fit(
+    alpha: f64,
+    design: &[CycleResponse],
+    polynomial: PolynomialFit,
+) -> Result<IdentifiedDerivatives, UnsteadyError> {
     if design.len() < 3 {
         return Err(UnsteadyError::InvalidInput {
             field: "identification design",
@@ -154,6 +247,7 @@ pub fn fit(alpha: f64, design: &[CycleResponse]) -> Result<IdentifiedDerivatives
         damping_residual,
         stiffness_residual,
         design: design.to_vec(),
+        polynomial,
     })
 }
 
@@ -226,6 +320,16 @@ impl UnsteadyLattice {
         reduced_frequency: f64,
         cycles: usize,
     ) -> Result<CycleResponse, UnsteadyError> {
+        self.cycle_samples(amplitude, reduced_frequency, cycles).map(|(r, _)| r)
+    }
+
+    /// [`Self::cycle_response`] with the samples `[φ, φ', C_l]` of the cycle it analysed.
+    pub fn cycle_samples(
+        &self,
+        amplitude: f64,
+        reduced_frequency: f64,
+        cycles: usize,
+    ) -> Result<(CycleResponse, Vec<[f64; 3]>), UnsteadyError> {
         let (_, b, _) = self.lattice().reference();
         let omega = 2.0 * reduced_frequency / b;
         let period = 2.0 * std::f64::consts::PI / omega;
@@ -238,34 +342,39 @@ impl UnsteadyLattice {
             hold,
         });
         let out = self.run(&motion, hold + cycles as f64 * period, None)?;
-        let samples: Vec<(f64, f64)> = out
-            .history
-            .time
-            .iter()
-            .zip(&out.history.coefficients)
-            .map(|(&t, c)| (t, c.Cl))
-            .collect();
+        let h = &out.history;
+        let samples: Vec<(f64, f64)> = h.time.iter().zip(&h.coefficients).map(|(&t, c)| (t, c.Cl)).collect();
         // φ = A sin Ωτ = A cos(Ωτ − π/2): the cosine phase starts a quarter period after a
         // zero crossing; the last window of that phase that ends inside the run
         let t0 = hold + (cycles as f64 - 1.75) * period;
         let (a1, b1) = first_harmonic(&samples, t0, omega);
         let sa = self.alpha().sin();
-        Ok(CycleResponse {
-            amplitude,
-            reduced_frequency,
-            cl_beta_equivalent: a1 / (amplitude * sa),
-            cl_p_equivalent: b1 / (-amplitude * reduced_frequency),
-        })
+        let window: Vec<[f64; 3]> = (0..h.time.len())
+            .filter(|&i| (0.0..period).contains(&(h.time[i] - t0)))
+            .map(|i| [h.phi[i], h.p[i], h.coefficients[i].Cl])
+            .collect();
+        Ok((
+            CycleResponse {
+                amplitude,
+                reduced_frequency,
+                cl_beta_equivalent: a1 / (amplitude * sa),
+                cl_p_equivalent: b1 / (-amplitude * reduced_frequency),
+            },
+            window,
+        ))
     }
 
-    /// Identify the Eq. 2–3 derivatives from forced-roll cycles at each `(A, k)` of `design`.
-    /// The cycles are independent runs and go in parallel (rayon).
+    /// Identify the Eq. 2–3 derivatives, and the polynomial of [`PolynomialFit`], from
+    /// forced-roll cycles at each `(A, k)` of `design`. The cycles are independent runs and go
+    /// in parallel (rayon).
     pub fn identify(&self, design: &[(f64, f64)], cycles: usize) -> Result<IdentifiedDerivatives, UnsteadyError> {
         use rayon::prelude::*;
-        let responses = design
+        let runs = design
             .par_iter()
-            .map(|&(a, k)| self.cycle_response(a, k, cycles))
+            .map(|&(a, k)| self.cycle_samples(a, k, cycles))
             .collect::<Result<Vec<_>, _>>()?;
-        fit(self.alpha(), &responses)
+        let responses: Vec<CycleResponse> = runs.iter().map(|(r, _)| *r).collect();
+        let samples: Vec<[f64; 3]> = runs.iter().flat_map(|(_, s)| s.iter().copied()).collect();
+        fit(self.alpha(), &responses, fit_polynomial(&samples)?)
     }
 }

@@ -2,13 +2,62 @@
 //! exactly, and a forced roll in attached flow gives the quasi-steady damping.
 
 use crate::common::{delta80, spec};
-use wingrock_unsteady::identify::{CycleResponse, first_harmonic, fit};
+use wingrock_unsteady::identify::{CycleResponse, PolynomialFit, first_harmonic, fit, fit_polynomial};
 use wingrock_unsteady::{UnsteadyLattice, UnsteadyOptions};
 
 /// Synthetic cycles: C_l(t) of the Eq. 3 model sampled at 20 000 points per period. The kinks of
 /// |β| and |p̄| (four per period) make the rectangle rule second order, h² = (2π/20000)² ≈ 1e-7
 /// relative on each harmonic, and the fit divides by the design's spread in A sin α (about 0.1),
 /// hence the 1e-6 asserted; a wrong 4/3π or 8/3π factor is off by tens of percent.
+/// The damping fit does not look at the polynomial: any value will do.
+const NO_POLYNOMIAL: PolynomialFit = PolynomialFit {
+    a: [0.0; 5],
+    residual: 0.0,
+    cl_rms: 0.0,
+};
+
+/// Samples `[φ, φ', C_l]` of forced cycles φ = A sin Ωt for a rolling moment `cl(φ, φ')`.
+fn cycles(design: &[(f64, f64)], cl: impl Fn(f64, f64) -> f64) -> Vec<[f64; 3]> {
+    design
+        .iter()
+        .flat_map(|&(a, w)| {
+            let cl = &cl;
+            (0..400).map(move |i| {
+                let th = 2.0 * std::f64::consts::PI * i as f64 / 400.0;
+                let (f, r) = (a * th.sin(), a * w * th.cos());
+                [f, r, cl(f, r)]
+            })
+        })
+        .collect()
+}
+
+/// A moment that is exactly the polynomial is recovered to round-off: the least-squares problem
+/// has a zero residual, and the scaled 5 x 5 normal equations (condition about 1e6 on this
+/// design) lose at most ten digits of sixteen, so 1e-8 relative is safe and a wrong term
+/// (a φ² φ' written as |φ| φ', say) is off at the percent level.
+#[test]
+fn the_polynomial_fit_recovers_the_nem_coefficients() {
+    // Nayfeh, Elzebda & Mook's 80° delta at α = 25° (the fixture's a1...a5)
+    let want = [-0.05686, 0.03254, 0.07334, -0.35970, 1.46810];
+    let design = [(0.087, 0.14), (0.26, 0.14), (0.44, 0.14), (0.26, 0.28)];
+    let s = cycles(&design, |f, r| {
+        want[0] * f + want[1] * r + want[2] * f * f * f + want[3] * f * f * r + want[4] * f * r * r
+    });
+    let fit = fit_polynomial(&s).unwrap();
+    for (k, (got, w)) in fit.a.iter().zip(want).enumerate() {
+        assert!((got - w).abs() < 1e-8 * w.abs(), "a{}: {got} vs {w}", k + 1);
+    }
+    assert!(fit.residual < 1e-10 * fit.cl_rms, "{fit:?}");
+}
+
+/// At one amplitude and one frequency φ φ'² = A²Ω² φ − Ω² φ³: the five terms are not separable
+/// and the fit says so instead of returning a number.
+#[test]
+fn a_polynomial_design_at_one_amplitude_and_frequency_is_refused() {
+    let s = cycles(&[(0.26, 0.14)], |f, r| -0.05 * f + 0.03 * r);
+    assert!(fit_polynomial(&s).is_err());
+}
+
 #[test]
 fn the_fit_recovers_eq3_derivatives() {
     let alpha = 25f64.to_radians();
@@ -38,7 +87,7 @@ fn the_fit_recovers_eq3_derivatives() {
             }
         })
         .collect();
-    let id = fit(alpha, &responses).unwrap();
+    let id = fit(alpha, &responses, NO_POLYNOMIAL).unwrap();
     for (got, want, name) in [
         (id.cl_beta, cb, "Cl_beta"),
         (id.cl_p0, c0, "Cl_p0"),
@@ -62,8 +111,8 @@ fn a_singular_design_is_refused() {
         cl_p_equivalent: -0.05,
     };
     // A and A k proportional: C_lpbeta and C_lpp cannot be told apart
-    assert!(fit(0.4, &[r(0.1, 0.05), r(0.2, 0.05), r(0.3, 0.05)]).is_err());
-    assert!(fit(0.4, &[r(0.1, 0.05), r(0.2, 0.05)]).is_err());
+    assert!(fit(0.4, &[r(0.1, 0.05), r(0.2, 0.05), r(0.3, 0.05)], NO_POLYNOMIAL).is_err());
+    assert!(fit(0.4, &[r(0.1, 0.05), r(0.2, 0.05)], NO_POLYNOMIAL).is_err());
 }
 
 /// In attached flow at α = 10° a small slow forced roll identifies the lattice's static C_lβ:
@@ -115,6 +164,7 @@ fn first_order_cycle_is_eq9() {
         damping_residual: 0.0,
         stiffness_residual: 0.0,
         design: Vec::new(),
+        polynomial: NO_POLYNOMIAL,
     };
     let cyc = id.first_order_cycle(c1, alpha, b).unwrap();
     let (a, omega) = (cyc.amplitude.unwrap(), cyc.omega * v); // Ω' c_r/V -> rad/s with c_r = 1 ft
