@@ -122,8 +122,9 @@ pub fn fit_polynomial(samples: &[[f64; 3]]) -> Result<PolynomialFit, UnsteadyErr
             .max_by(|&a, &b| m[a][c].abs().total_cmp(&m[b][c].abs()))
             .unwrap_or(c);
         m.swap(c, p);
-        // a pivot at round-off level of the scaled matrix: the terms are not separable
-        if !(m[c][c].abs() > 1e-10 * norm) {
+        // a pivot at round-off level of the scaled matrix (or NaN): the terms are not separable
+        let pivot = m[c][c].abs();
+        if pivot.is_nan() || pivot <= 1e-10 * norm {
             return Err(singular(m[c][c]));
         }
         for r in 0..5 {
