@@ -210,6 +210,10 @@ enum Command {
         /// directory (docs/paraview.md).
         #[arg(long, value_name = "DIR")]
         vtk: Option<PathBuf>,
+        /// Steps between the wake snapshots of the --vtk time series (default: about 100
+        /// snapshots over the run; the last step is always written).
+        #[arg(long, value_name = "N", requires = "vtk")]
+        vtk_every: Option<usize>,
     },
     /// Identify the rolling-moment derivatives of Eqs. 2-3 from forced-roll cycles of the unsteady
     /// lattice at each alpha, with the first-order limit cycle they predict, and write them as a
@@ -447,13 +451,14 @@ fn main() -> ExitCode {
             out,
             json,
             vtk,
+            vtk_every,
         } => unsteady_cmd::unsteady(
             &case,
             motion.as_deref(),
             alpha_deg,
             out.as_deref(),
             json,
-            vtk.as_deref(),
+            vtk.as_deref().map(|d| (d, vtk_every)),
         )
         .map(Report::text),
     };

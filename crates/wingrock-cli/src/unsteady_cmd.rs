@@ -113,7 +113,7 @@ pub fn unsteady(
     alpha_deg: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
-    vtk: Option<&Path>,
+    vtk: Option<(&Path, Option<usize>)>,
 ) -> Result<String, String> {
     let parsed = crate::case::load(case, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
     let UnsteadyRun {
@@ -150,9 +150,23 @@ pub fn unsteady(
             }
         }
     };
+    // the --vtk series: a snapshot every `every` steps, about 100 over the run by default
+    let every = match vtk {
+        None => 0,
+        Some((_, Some(0))) => return Err("invalid --vtk-every = 0: expected a positive number of steps".into()),
+        Some((_, Some(n))) => n,
+        Some((_, None)) => {
+            let end = match &setup.motion {
+                Motion::FreeRoll(f) => f.hold + f.max_time,
+                _ => setup.duration,
+            };
+            let steps = (end / setup.lattice.options().time_step).ceil().max(1.0) as usize;
+            steps.div_ceil(100).max(1)
+        }
+    };
     let result = setup
         .lattice
-        .run(&setup.motion, setup.duration, Some(&observer))
+        .run_saving(&setup.motion, setup.duration, Some(&observer), every)
         .map_err(|e| format!("{}: unsteady: {e}", case.display()));
     if let Some(b) = &bar {
         b.finish_and_clear();
@@ -161,9 +175,14 @@ pub fn unsteady(
     if let Some(dir) = out_dir {
         write_outputs(dir, &setup, &out)?;
     }
-    if let Some(dir) = vtk {
+    if let Some((dir, _)) = vtk {
         let t = out.history.time.last().copied().unwrap_or(0.0);
-        crate::vtk::write_unsteady(dir, &setup.name, &[(t, &out.wake)])?;
+        let mut series: Vec<(f64, &wingrock_unsteady::WakeSnapshot)> =
+            out.snapshots.iter().map(|(t, w)| (*t, w)).collect();
+        if series.last().is_none_or(|(ts, _)| *ts < t) {
+            series.push((t, &out.wake));
+        }
+        crate::vtk::write_unsteady(dir, &setup.name, &series)?;
     }
     if json {
         let r = record(&setup, &out);

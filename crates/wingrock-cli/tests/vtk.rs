@@ -159,12 +159,13 @@ duration = 2.0
         dir.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let bound = read(&dir.join("bound_0.vtp"));
+    // eight steps, fewer than the default 100 snapshots: one snapshot per step, k = 0..7
+    let bound = read(&dir.join("bound_7.vtp"));
     // 2 chordwise rows x 4 spanwise columns (both semispans) of rings
     assert_eq!(bound.offsets.len(), 2 * 4);
     assert_eq!(bound.points.len(), 3 * 4 * 8);
     assert!(cell(&bound, "gamma").iter().all(|g| g.is_finite()));
-    let wake = read(&dir.join("wake_0.vtp"));
+    let wake = read(&dir.join("wake_7.vtp"));
     let g = cell(&wake, "gamma");
     let age = cell(&wake, "row_age");
     assert_eq!(g.len(), wake.offsets.len());
@@ -174,15 +175,37 @@ duration = 2.0
     assert_eq!(rows, 4);
     let trailing = cell(&wake, "leading_edge").iter().filter(|&&s| s == 0.0).count();
     assert_eq!(trailing, 4 * 4);
-    // one time, two parts (bound lattice and wake) at it
+    // the first snapshot is the wake after one step: one row
+    let first = read(&dir.join("wake_0.vtp"));
+    let rows0 = cell(&first, "row_age").iter().cloned().fold(0.0, f64::max) as usize + 1;
+    assert_eq!(rows0, 1);
+    // eight times, two parts (bound lattice and wake) at each, t = 0.25 ... 2.0
     let pvd = std::fs::read_to_string(dir.join("unsteady.pvd")).unwrap();
-    let times: Vec<&str> = pvd
+    let times: Vec<f64> = pvd
         .lines()
         .filter_map(|l| l.split("timestep=\"").nth(1))
-        .map(|r| r.split('"').next().unwrap())
+        .map(|r| r.split('"').next().unwrap().parse().unwrap())
         .collect();
-    assert_eq!(times.len(), 2, "{pvd}");
-    assert_eq!(times[0], times[1]);
-    assert!(times[0].parse::<f64>().unwrap() >= 2.0 - 1e-9, "{pvd}");
-    assert!(pvd.contains("bound_0.vtp") && pvd.contains("wake_0.vtp"));
+    assert_eq!(times.len(), 16, "{pvd}");
+    for (k, pair) in times.chunks(2).enumerate() {
+        assert_eq!(pair[0], pair[1]);
+        assert!((pair[0] - 0.25 * (k + 1) as f64).abs() < 1e-9, "{pvd}");
+    }
+    assert!(pvd.contains("bound_7.vtp") && pvd.contains("wake_7.vtp"));
+    // --vtk-every 4: steps 4 and 8
+    let dir4 = tmp("unsteady_every4");
+    let o = run(&[
+        "unsteady",
+        path.to_str().unwrap(),
+        "--motion",
+        "impulsive",
+        "--vtk",
+        dir4.to_str().unwrap(),
+        "--vtk-every",
+        "4",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let pvd = std::fs::read_to_string(dir4.join("unsteady.pvd")).unwrap();
+    assert_eq!(pvd.matches("timestep=").count(), 4, "{pvd}");
+    assert!(dir4.join("wake_1.vtp").exists() && !dir4.join("wake_2.vtp").exists());
 }

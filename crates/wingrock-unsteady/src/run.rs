@@ -51,6 +51,10 @@ pub enum RunStatus {
     Unsettled,
 }
 
+/// Most wake snapshots one run keeps ([`UnsteadyLattice::run_saving`]): a thousand sheets of a
+/// few thousand nodes each is tens of megabytes, the most a ParaView series needs.
+pub const MAX_SNAPSHOTS: usize = 1000;
+
 /// Time histories, one entry per step (including $t = 0$ for the prescribed state).
 #[derive(Debug, Clone, Default, PartialEq, Serialize)]
 pub struct History {
@@ -116,6 +120,9 @@ pub struct RunOutcome {
     pub cycle: Option<CycleMeasurement>,
     /// The wake at the end.
     pub wake: WakeSnapshot,
+    /// The wake every `save_every` steps, with its time $tV/c_r$ ([`UnsteadyLattice::run_saving`];
+    /// empty from [`UnsteadyLattice::run`]).
+    pub snapshots: Vec<(f64, WakeSnapshot)>,
     /// Work counters.
     pub stats: RunStats,
 }
@@ -725,6 +732,19 @@ impl UnsteadyLattice {
         duration: f64,
         observer: Option<&dyn Fn(Progress)>,
     ) -> Result<RunOutcome, UnsteadyError> {
+        self.run_saving(motion, duration, observer, 0)
+    }
+
+    /// [`Self::run`], keeping a snapshot of the wake every `save_every` steps (0: none) in
+    /// [`RunOutcome::snapshots`], for a time series of the sheets (ParaView). At most
+    /// [`MAX_SNAPSHOTS`] are kept: a finer request is refused before the run, not cut short.
+    pub fn run_saving(
+        &self,
+        motion: &Motion,
+        duration: f64,
+        observer: Option<&dyn Fn(Progress)>,
+        save_every: usize,
+    ) -> Result<RunOutcome, UnsteadyError> {
         motion.validate()?;
         let rings = self.wake_rings_estimate();
         if rings > self.options.max_wake_rings {
@@ -744,6 +764,14 @@ impl UnsteadyLattice {
         };
         let dt = self.options.time_step;
         let n_steps = (end_time / dt).ceil() as usize;
+        if save_every > 0 && n_steps / save_every > MAX_SNAPSHOTS {
+            return Err(UnsteadyError::InvalidInput {
+                field: "snapshot interval (steps)",
+                value: save_every as f64,
+                expected: "an interval that keeps at most 1000 wake snapshots over the run",
+            });
+        }
+        let mut snapshots = Vec::new();
         let beta = motion.beta();
         let (_, ref_span, _) = self.lattice.reference();
         let n = self.lattice.len();
@@ -871,6 +899,9 @@ impl UnsteadyLattice {
             history.p.push(p1);
             history.coefficients.push(coeffs);
             stats.steps = step;
+            if save_every > 0 && step % save_every == 0 {
+                snapshots.push((t1, self.snapshot(&st)));
+            }
             stats.wake_rings = stats.wake_rings.max(st.sheets.iter().map(|s| s.n_rings()).sum());
             if let Some(obs) = observer {
                 obs(Progress {
@@ -913,6 +944,7 @@ impl UnsteadyLattice {
             history,
             cycle,
             wake: self.snapshot(&st),
+            snapshots,
             stats,
         })
     }
