@@ -899,7 +899,7 @@ impl UnsteadyLattice {
             history.p.push(p1);
             history.coefficients.push(coeffs);
             stats.steps = step;
-            if save_every > 0 && step % save_every == 0 {
+            if save_every > 0 && step.is_multiple_of(save_every) {
                 snapshots.push((t1, self.snapshot(&st)));
             }
             stats.wake_rings = stats.wake_rings.max(st.sheets.iter().map(|s| s.n_rings()).sum());
