@@ -23,6 +23,17 @@ pub(crate) struct Setup {
     pub(crate) time_unit_s: Option<f64>,
 }
 
+/// The JSON name of a run's status.
+pub(crate) fn status_name(s: RunStatus) -> &'static str {
+    match s {
+        RunStatus::Completed => "completed",
+        RunStatus::LimitCycle => "limit_cycle",
+        RunStatus::Decays => "decays",
+        RunStatus::Diverges => "diverges",
+        RunStatus::Unsettled => "unsettled",
+    }
+}
+
 /// Parse case text and build its lattice and motion (`wingrock identify` at each α); the notes
 /// are dropped.
 pub(crate) fn parse(text: &str, motion: Option<&str>, alpha_deg: Option<f64>) -> Result<Setup, String> {
@@ -106,7 +117,7 @@ pub fn unsteady(
     alpha_deg: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
-    vtk: Option<&Path>,
+    vtk: Option<(&Path, Option<usize>)>,
     bar: bool,
 ) -> Result<String, Failure> {
     let parsed = crate::case::load(source, |t, _| UnsteadyCase::parse(t, motion, alpha_deg), |c| &c.notes)?;
@@ -144,9 +155,28 @@ pub fn unsteady(
             }
         }
     };
+    // the --vtk series: a snapshot every `every` steps, about 100 over the run by default
+    let every = match vtk {
+        None => 0,
+        Some((_, Some(0))) => {
+            return Err(Failure::flag(
+                "--vtk-every",
+                "invalid --vtk-every = 0: expected a positive number of steps",
+            ));
+        }
+        Some((_, Some(n))) => n,
+        Some((_, None)) => {
+            let end = match &setup.motion {
+                Motion::FreeRoll(f) => f.hold + f.max_time,
+                _ => setup.duration,
+            };
+            let steps = (end / setup.lattice.options().time_step).ceil().max(1.0) as usize;
+            steps.div_ceil(100).max(1)
+        }
+    };
     let result = setup
         .lattice
-        .run(&setup.motion, setup.duration, Some(&observer))
+        .run_saving(&setup.motion, setup.duration, Some(&observer), every)
         .map_err(|e| format!("{}: unsteady: {e}", source.label));
     if let Some(b) = &bar {
         b.finish_and_clear();
@@ -155,9 +185,14 @@ pub fn unsteady(
     if let Some(dir) = out_dir {
         write_outputs(dir, &setup, &out)?;
     }
-    if let Some(dir) = vtk {
+    if let Some((dir, _)) = vtk {
         let t = out.history.time.last().copied().unwrap_or(0.0);
-        crate::vtk::write_unsteady(dir, &setup.name, &[(t, &out.wake)])?;
+        let mut series: Vec<(f64, &wingrock_unsteady::WakeSnapshot)> =
+            out.snapshots.iter().map(|(t, w)| (*t, w)).collect();
+        if series.last().is_none_or(|(ts, _)| *ts < t) {
+            series.push((t, &out.wake));
+        }
+        crate::vtk::write_unsteady(dir, &setup.name, &series)?;
     }
     if json {
         let r = record(&setup, &out);
@@ -186,13 +221,7 @@ fn summary(s: &Setup, out: &RunOutcome) -> String {
         if o.leading_edge_separation { "on" } else { "off" },
         out.stats.steps
     );
-    let status = match out.status {
-        RunStatus::Completed => "completed",
-        RunStatus::LimitCycle => "limit_cycle",
-        RunStatus::Decays => "decays",
-        RunStatus::Diverges => "diverges",
-        RunStatus::Unsettled => "unsettled",
-    };
+    let status = status_name(out.status);
     t += &format!("status: {status}\n");
     if let Some(c) = out.cycle {
         let label = if out.status == RunStatus::LimitCycle {

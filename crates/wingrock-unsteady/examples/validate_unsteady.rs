@@ -440,7 +440,7 @@ fn main() -> R<()> {
         // 5. forced roll
         let _ = writeln!(
             md,
-            "### 5. Forced roll of the 80° delta: stiffness and damping from the loop\n"
+            "### 5. Forced roll of the 80° and 76° deltas: stiffness and damping from the loop\n"
         );
         let _ = writeln!(
             md,
@@ -448,48 +448,51 @@ fn main() -> R<()> {
         );
         let _ = writeln!(
             md,
-            "| α deg | C_lφ | C_lp,eq (unsteady, separated) | C_lp,eq separated, A = 15° | C_lp,eq separated, A = 25° | C_lp,eq (unsteady, attached) | C_lp quasi-steady potential |\n|---|---|---|---|---|---|---|"
+            "| wing | α deg | C_lφ | C_lp,eq (unsteady, separated) | C_lp,eq separated, A = 15° | C_lp,eq separated, A = 25° | C_lp,eq (unsteady, attached) | C_lp quasi-steady potential |\n|---|---|---|---|---|---|---|---|"
         );
-        let model = AeroModel::new(g80.clone(), &spec, &SolverOptions::default())?;
-        for alpha in [20.0f64, 25.0, 30.0] {
-            let a = alpha.to_radians();
-            let sep = forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, 5.0, 3);
-            let att = forced(
-                &UnsteadyLattice::new(
-                    &g80,
-                    &spec,
-                    a,
-                    UnsteadyOptions {
-                        leading_edge_separation: false,
-                        ..d
-                    },
-                )?,
-                0.025,
-                5.0,
-                3,
-            )?;
-            let qs = model.derivatives(a, 0.0)?.body.cl_p;
-            let big = |amp: f64| -> R<String> {
-                Ok(match forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, amp, 3) {
-                    Ok((_, c)) => format!("{c:+.3}"),
-                    Err(e) => format!("stopped: {e}"),
-                })
-            };
-            let (c15, c25) = (big(15.0)?, big(25.0)?);
-            match sep {
-                Ok((k, c)) => {
-                    let _ = writeln!(
-                        md,
-                        "| {alpha} | {k:.4} | {c:+.3} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
-                        att.1
-                    );
-                }
-                Err(e) => {
-                    let _ = writeln!(
-                        md,
-                        "| {alpha} | — | stopped: {e} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
-                        att.1
-                    );
+        for sweep in [80.0, 76.0] {
+            let g80 = delta(sweep)?;
+            let model = AeroModel::new(g80.clone(), &spec, &SolverOptions::default())?;
+            for alpha in [20.0f64, 25.0, 30.0] {
+                let a = alpha.to_radians();
+                let sep = forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, 5.0, 3);
+                let att = forced(
+                    &UnsteadyLattice::new(
+                        &g80,
+                        &spec,
+                        a,
+                        UnsteadyOptions {
+                            leading_edge_separation: false,
+                            ..d
+                        },
+                    )?,
+                    0.025,
+                    5.0,
+                    3,
+                )?;
+                let qs = model.derivatives(a, 0.0)?.body.cl_p;
+                let big = |amp: f64| -> R<String> {
+                    Ok(match forced(&UnsteadyLattice::new(&g80, &spec, a, d)?, 0.025, amp, 3) {
+                        Ok((_, c)) => format!("{c:+.3}"),
+                        Err(e) => format!("stopped: {e}"),
+                    })
+                };
+                let (c15, c25) = (big(15.0)?, big(25.0)?);
+                match sep {
+                    Ok((k, c)) => {
+                        let _ = writeln!(
+                            md,
+                            "| {sweep}° | {alpha} | {k:.4} | {c:+.3} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
+                            att.1
+                        );
+                    }
+                    Err(e) => {
+                        let _ = writeln!(
+                            md,
+                            "| {sweep}° | {alpha} | — | stopped: {e} | {c15} | {c25} | {:+.4} | {qs:+.4} |",
+                            att.1
+                        );
+                    }
                 }
             }
         }
@@ -579,7 +582,7 @@ fn main() -> R<()> {
         let _ = writeln!(md, "\n### 7. Free to roll: the 80° and 76° deltas\n");
         let _ = writeln!(
             md,
-            "The representative free-to-roll model (fixtures): c_r = 1 ft, I_xx = 2.7e-4 slug ft² for the 80° delta and 2.7e-4 (b76/b80)³ = 7.6e-4 for the 76°, V = 50 ft/s, ρ = 0.002377 slug/ft³, moment reference 0.6 c_r, no bearing friction; released from φ0 = 5° after a 5 c_r/V hold, budget 1500 c_r/V. Nondimensional inertia: φ'' = C1 C_l − C2 φ' with time in c_r/V, C1 = ρSbc_r²/2I_xx.\n"
+            "The representative free-to-roll model (fixtures): c_r = 1 ft, I_xx = 2.7e-4 slug ft² for the 80° delta and 2.7e-4 (b76/b80)³ = 7.6e-4 for the 76°, V = 50 ft/s, ρ = 0.002377 slug/ft³, moment reference 0.6 c_r, no bearing friction; released from φ0 = 5° after a 5 c_r/V hold, budget 600 c_r/V (12 s at 50 ft/s, as in the unsteady sweep fixtures). Nondimensional inertia: φ'' = C1 C_l − C2 φ' with time in c_r/V, C1 = ρSbc_r²/2I_xx.\n"
         );
         let _ = writeln!(
             md,
@@ -604,7 +607,7 @@ fn main() -> R<()> {
                 let (s, b, _) = l.lattice().reference();
                 let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s, b, 1.0)?;
                 let mut fr = FreeRoll::new(5f64.to_radians(), inertia);
-                fr.max_time = 1500.0;
+                fr.max_time = 600.0;
                 match l.run(&Motion::FreeRoll(fr), 0.0, None) {
                     Ok(out) => {
                         let c = out.cycle;
