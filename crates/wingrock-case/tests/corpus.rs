@@ -184,6 +184,14 @@ fn every_seed_parses_and_keeps_the_parser_invariants() {
             accepted += 1;
             assert!(u.alpha_deg.is_finite(), "{name}");
         }
+        // `[model] aero = "unsteady"` sweeps (identification per alpha): `wingrock sweep` takes them
+        if let Ok(Some(us)) = wingrock_case::UnsteadySweep::detect(&text) {
+            accepted += 1;
+            assert!(
+                us.alphas_deg.iter().all(|a| a.is_finite() && *a > 0.0 && *a < 90.0),
+                "{name}"
+            );
+        }
         assert!(accepted > 0, "{name}: no command accepts this seed");
     }
 }
