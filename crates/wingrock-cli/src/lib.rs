@@ -35,7 +35,36 @@ pub use failure::Failure;
 pub use identify_cmd::identify;
 pub use output::Report;
 pub use shard_cmd::{merge_dirs, sweep_shard};
-pub use sweep_cmd::sweep;
 pub use unsteady_cmd::unsteady;
 pub use validate::validate;
 pub use wingrock_sweep::{Progress, Silent as SilentProgress};
+
+/// `wingrock sweep`: a case with `[model] aero = "unsteady"` goes to the per-α identification
+/// and the sweep of the identified table (which draws its own bar and takes no `observer`),
+/// any other to the paper's outer iteration at every point. `observer` receives the progress;
+/// `None`: a bar on stderr when it is a terminal. (Here, at the root, so that `sweep_cmd` and
+/// `identify_cmd`, which uses `sweep_cmd`, import no cycle.)
+pub fn sweep(
+    source: &CaseSource,
+    out: Option<&std::path::Path>,
+    json: bool,
+    csv_out: bool,
+    observer: Option<&dyn Progress>,
+) -> Result<Report, Failure> {
+    if let Some(us) =
+        wingrock_case::UnsteadySweep::detect(&source.text).map_err(|e| Failure::case(&source.label, &e))?
+    {
+        // The label as a path: the file for a file source; for text, a name whose parent is
+        // the current directory, against which text resolves its relative paths.
+        let path = std::path::PathBuf::from(&source.label);
+        return Ok(identify_cmd::unsteady_sweep(
+            &path,
+            &source.text,
+            &us,
+            out,
+            json,
+            csv_out,
+        )?);
+    }
+    sweep_cmd::sweep(source, out, json, csv_out, observer)
+}

@@ -492,10 +492,9 @@ fn reading_name(r: Reading) -> &'static str {
     }
 }
 
-/// `wingrock sweep`. `observer` receives the progress; `None`: a bar on stderr when it is a
-/// terminal ([`progress`]). A case with `[model] aero = "unsteady"` goes to the identification
-/// and the sweep of the identified table (`identify_cmd::unsteady_sweep`, which draws its own
-/// bar).
+/// `wingrock sweep` of a case that the paper's outer iteration runs (the crate root's `sweep`
+/// sends `[model] aero = "unsteady"` cases to the identification instead). `observer` receives
+/// the progress; `None`: a bar on stderr when it is a terminal ([`progress`]).
 pub fn sweep(
     source: &CaseSource,
     out: Option<&Path>,
@@ -503,21 +502,6 @@ pub fn sweep(
     csv_out: bool,
     observer: Option<&dyn Progress>,
 ) -> Result<Report, Failure> {
-    if let Some(us) =
-        wingrock_case::UnsteadySweep::detect(&source.text).map_err(|e| Failure::case(&source.label, &e))?
-    {
-        // The label as a path: the file for a file source; for text, a name whose parent is
-        // the current directory, against which text resolves its relative paths.
-        let path = std::path::PathBuf::from(&source.label);
-        return Ok(crate::identify_cmd::unsteady_sweep(
-            &path,
-            &source.text,
-            &us,
-            out,
-            json,
-            csv_out,
-        )?);
-    }
     let case = crate::case::load(source, SweepCase::parse, |c| &c.notes)?;
     if let Some(dir) = out {
         check_out_dir(dir)?;
