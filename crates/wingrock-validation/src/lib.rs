@@ -37,6 +37,8 @@ const FLYING_WING_PAPER: &str = include_str!("../../../fixtures/flying_wing_3dof
 const TABLE_SWEEP: &str = include_str!("../../../fixtures/delta80_table_sweep.toml");
 const DELTA80_SWEEP: &str = include_str!("../../../fixtures/delta80_sweep.toml");
 const DELTA76_SWEEP: &str = include_str!("../../../fixtures/delta76_sweep.toml");
+const DELTA80_UNSTEADY: &str = include_str!("../../../fixtures/delta80_unsteady.toml");
+const DELTA76_UNSTEADY: &str = include_str!("../../../fixtures/delta76_unsteady.toml");
 const FLYING_WINGS_SWEEP: &str = include_str!("../../../fixtures/flying_wings_3dof_sweep.toml");
 const NAYFEH: &str = include_str!("../../../fixtures/nayfeh1989_delta80_alpha25.toml");
 
@@ -600,6 +602,52 @@ fn geometry_rows(rows: &mut Vec<Row>) -> Result<(), ValidationError> {
     Ok(())
 }
 
+/// The unsteady lattice's roll damping at small amplitude against the free-to-roll outcome of
+/// the two deltas (Levin & Katz, J. Aircraft 21(1), 1984: the 80° delta rocks, the 76° does not).
+/// Self-induced rocking from rest needs negative damping at small amplitude, $C_{l_p,eq} > 0$ in
+/// the paper's sign (docs/theory.md §1). The forced roll is the identification's: α = 25°,
+/// A = 5°, k = 0.025, two cycles after a 5 c_r/V hold, first harmonic of the second (periodic
+/// after one: docs/unsteady.md). The 80° sign is asserted (the lattice reproduces it); the 76°
+/// row is reported until the lattice reproduces that outcome too (docs/validation/unsteady.md).
+fn unsteady_rows(rows: &mut Vec<Row>) -> Result<(), ValidationError> {
+    for (text, fixture, rocks) in [
+        (DELTA80_UNSTEADY, "delta80_unsteady.toml", true),
+        (DELTA76_UNSTEADY, "delta76_unsteady.toml", false),
+    ] {
+        let case = wingrock_case::UnsteadyCase::parse(text, Some("forced-roll"), Some(25.0))
+            .map_err(|e| format!("fixture {fixture}: {e}"))?;
+        let run = case.build().map_err(|e| format!("fixture {fixture}: {e}"))?;
+        let r = run
+            .lattice
+            .cycle_response(5f64.to_radians(), 0.025, 2)
+            .map_err(|e| format!("fixture {fixture}: forced roll: {e}"))?;
+        let c = r.cl_p_equivalent;
+        let undamped = c > 0.0;
+        rows.push(Row {
+            check: "unsteady lattice: small-amplitude roll damping at α = 25° (A = 5°, k = 0.025)".into(),
+            fixture,
+            reference: if rocks {
+                "rocks (Levin & Katz 1984): C_lp,eq > 0".into()
+            } else {
+                "does not rock (Levin & Katz 1984): C_lp,eq < 0".into()
+            },
+            computed: format!("C_lp,eq = {c:+.4} per unit p̄"),
+            error: "-".into(),
+            tolerance: if rocks {
+                "sign asserted".into()
+            } else {
+                "not asserted: the lattice does not reproduce it".into()
+            },
+            verdict: match (rocks, undamped) {
+                (true, true) => Verdict::Pass,
+                (true, false) => Verdict::Fail,
+                (false, _) => Verdict::Differs,
+            },
+        });
+    }
+    Ok(())
+}
+
 /// Every comparison, in the order of docs/validation.md.
 pub fn rows() -> Result<Vec<Row>, ValidationError> {
     let mut rows = Vec::new();
@@ -609,5 +657,6 @@ pub fn rows() -> Result<Vec<Row>, ValidationError> {
     iteration_rows(&mut rows)?;
     literature_rows(&mut rows)?;
     geometry_rows(&mut rows)?;
+    unsteady_rows(&mut rows)?;
     Ok(rows)
 }
