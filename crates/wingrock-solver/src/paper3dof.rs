@@ -28,12 +28,21 @@ use wingrock_dynamics::{BarredDerivatives, Case};
 /// $4/(3\pi)$: the first-harmonic gain of $|\cos\theta|$ against $\sin^2\theta$ (docs/theory.md §2.2).
 const FOUR_OVER_THREE_PI: f64 = 4.0 / (3.0 * PI);
 
-/// Convergence test of the paper's fixed-point iteration: $|\Delta G|, |\Delta H| <$ this
-/// (docs/theory.md §2.4, step 6).
+/// Convergence test of the paper's fixed-point iteration (docs/theory.md §2.4, step 6): the
+/// estimated distance to the fixed point of every reported quantity, G and H absolute (they are
+/// O(1) ratios), A and Ω relative, is below this.
+///
+/// It bounds the *error*, not the step: the iteration converges linearly, with ratio κ, so after
+/// a step δ the iterate is still κ/(1 − κ)·δ away; and A (Eq. 19) amplifies an error of H by
+/// $\bar L_r/(\bar L_{p0} + H\bar L_r)$, which grows without bound near onset ($P_0 \to 0$,
+/// small cycles). A step test $|\Delta G|, |\Delta H| < 10^{-12}$ alone once returned an A
+/// 5e-10 (relative) from the root, at κ ≈ 0.40 and $\bar L_r/(\bar L_{p0} + H\bar L_r) \approx 10^3$
+/// (proptest-regressions/properties.txt).
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-12;
 
-/// Default iteration cap of [`fixed_point`]; the iteration converged in 6–9 iterations in every
-/// case of docs/theory.md §2.4, so hitting this means it is not converging.
+/// Default iteration cap of [`fixed_point`]; the iteration converges in 9–10 iterations on the
+/// tests' constructed sets (median 13 on their random neighbourhoods), so hitting this means it
+/// is not converging (κ ≳ 0.86: 200 iterations do not bring an O(1) error below 1e-12).
 pub const FIXED_POINT_MAX_ITERATIONS: usize = 200;
 
 pub use crate::notes::PAPER_STABILITY_NOTE;
@@ -303,42 +312,76 @@ pub fn cubic_solutions(b: &BarredDerivatives) -> Result<Vec<PaperSolution>, NoLi
 
 /// The paper's fixed-point iteration (docs/theory.md §2.4, step 6): from $G_0$ (the paper: $\sin\alpha_s$)
 /// and $H_0 = 0$, repeat Ω (Eq. 20) → A (Eq. 19, first form) → H (Eq. 22) → G (Eq. 21) until
-/// $|\Delta G|, |\Delta H| <$ [`FIXED_POINT_TOLERANCE`].
+/// the estimated error of G, H, A and Ω is below [`FIXED_POINT_TOLERANCE`].
+///
+/// The error estimate: with δ_k the step of iteration k (max-norm of ΔG, ΔH, ΔA/A, ΔΩ/Ω) and
+/// κ = δ_k/δ_{k−1}, the distance to the fixed point is κ/(1 − κ)·δ_k (the geometric tail
+/// δ_k(κ + κ² + …)). After the first iteration $G = \bar Y_p + H\bar Y_r$ exactly, so from the
+/// second step on the iteration is a map of H alone and κ is its secant slope: the estimate is
+/// exact to first order near the root. A step that does not shrink (κ ≥ 1) is not a contraction
+/// and never counts as converged; a zero step is a fixed point in floating point.
 ///
 /// It finds at most one root and has no convergence guarantee; `Err(NotConverged)` after
-/// `max_iterations` (or as soon as an iterate is not finite), and the paper's reasons (Ω² ≤ 0 at
-/// an iterate, A ≤ 0 or G ≤ 0 at the converged point, H undefined).
+/// `max_iterations` (with the last error estimate, or the last step while the steps did not
+/// shrink) or as soon as an iterate is not finite, and the paper's reasons (Ω² ≤ 0 at an
+/// iterate, A ≤ 0 or G ≤ 0 at the converged point, H undefined).
 pub fn fixed_point(b: &BarredDerivatives, g0: f64, max_iterations: usize) -> Result<PaperSolution, NoLimitCycleReason> {
     if b.n.r == 0.0 {
         return Err(NoLimitCycleReason::HUndefined);
     }
-    let (mut g, mut h) = (g0, 0.0);
-    let mut change = f64::INFINITY;
-    for k in 1..=max_iterations {
+    // Ω (Eq. 20) and A (Eq. 19) of an iterate (G, H).
+    let omega_amplitude = |g: f64, h: f64| {
         let omega_squared = omega_squared_eq20(b, g);
         if !exceeds(omega_squared, 0.0) {
             return Err(NoLimitCycleReason::OmegaSquaredNotPositive { omega_squared });
         }
         let omega = omega_squared.sqrt();
-        let amplitude = amplitude_eq19(b, g, h, omega);
+        Ok((omega, amplitude_eq19(b, g, h, omega)))
+    };
+    // |x − y|/|x|, 0 when equal (also at x = y = 0).
+    let relative = |x: f64, y: f64| if x == y { 0.0 } else { (x - y).abs() / x.abs() };
+    let (mut g, mut h) = (g0, 0.0);
+    let (mut omega, mut amplitude) = omega_amplitude(g, h)?;
+    let mut last_step = f64::NAN;
+    let mut estimate = f64::INFINITY;
+    for k in 1..=max_iterations {
         let h_next = yaw_ratio_eq22(b, g, amplitude, omega);
         let g_next = sideslip_ratio_eq21(b, h_next);
-        change = (g_next - g).abs().max((h_next - h).abs());
-        if !change.is_finite() {
+        if !(g_next.is_finite() && h_next.is_finite()) {
             return Err(NoLimitCycleReason::NotConverged {
                 iterations: k,
                 residual: f64::INFINITY,
             });
         }
-        g = g_next;
-        h = h_next;
-        if change < FIXED_POINT_TOLERANCE {
-            let omega_squared = omega_squared_eq20(b, g);
-            if !exceeds(omega_squared, 0.0) {
-                return Err(NoLimitCycleReason::OmegaSquaredNotPositive { omega_squared });
-            }
-            let omega = omega_squared.sqrt();
-            let amplitude = amplitude_eq19(b, g, h, omega);
+        let (omega_next, amplitude_next) = omega_amplitude(g_next, h_next)?;
+        let step = (g_next - g)
+            .abs()
+            .max((h_next - h).abs())
+            .max(relative(amplitude_next, amplitude))
+            .max(relative(omega_next, omega));
+        if !step.is_finite() {
+            return Err(NoLimitCycleReason::NotConverged {
+                iterations: k,
+                residual: f64::INFINITY,
+            });
+        }
+        (g, h, omega, amplitude) = (g_next, h_next, omega_next, amplitude_next);
+        // κ = step/last_step: NaN on the first two iterations, which cannot converge unless the
+        // step is exactly 0 (a fixed point in floating point).
+        let kappa = step / last_step;
+        estimate = if step == 0.0 {
+            0.0
+        } else if kappa < 1.0 {
+            kappa / (1.0 - kappa) * step
+        } else {
+            step
+        };
+        // The first step also moves G from G₀ onto Eq. 21's line G = Ȳ_p + HȲ_r: its ratio to
+        // the second is not the map's slope (it once gave κ = 7e-7 where the slope is 3e-4 and
+        // stopped at an A 2e-11 from the root), so ratios start with the second step.
+        last_step = if k == 1 { f64::NAN } else { step };
+        let contracting = step == 0.0 || kappa < 1.0;
+        if contracting && estimate < FIXED_POINT_TOLERANCE {
             if !exceeds(amplitude, 0.0) {
                 return Err(NoLimitCycleReason::AmplitudeNotPositive { amplitude });
             }
@@ -364,7 +407,7 @@ pub fn fixed_point(b: &BarredDerivatives, g0: f64, max_iterations: usize) -> Res
     }
     Err(NoLimitCycleReason::NotConverged {
         iterations: max_iterations,
-        residual: change,
+        residual: estimate,
     })
 }
 

@@ -41,7 +41,7 @@ fn cubic_fixed_point_and_gfh_forms_agree_on_the_constructed_sets() {
         let r = roots[0];
         check_forms(&case, &r);
         let fp = fixed_point(&b, case.flight.alpha_s.sin(), FIXED_POINT_MAX_ITERATIONS).expect("converges");
-        // docs/theory.md §2.4: 6–9 iterations in every case tested; allow a generous cap but require it
+        // docs/theory.md §2.4: 9–10 iterations on these sets; allow a generous cap but require it
         // to be an actual iteration.
         assert!(fp.iterations >= 2 && fp.iterations < 60, "{} iterations", fp.iterations);
         for (x, y) in [

@@ -209,3 +209,47 @@ proptest! {
         }
     }
 }
+
+/// The shrunk counterexample of `every_three_dof_cycle_is_admissible_and_consistent` (its seed is
+/// in proptest-regressions/properties.txt), pinned as a plain test: a small cycle near onset
+/// (A = 5.5e-3 rad, $P_0 = 1.8\cdot10^{-4}$/s) where Eq. 19 amplifies an error of H by
+/// $\bar L_r/(\bar L_{p0} + H\bar L_r) \approx 10^3$ and the iteration contracts by κ ≈ 0.40.
+/// Stopping on the step $|\Delta G|, |\Delta H| < 10^{-12}$ left H 4.9e-13 from the root and A
+/// 5.1e-10 (relative) from it, outside ALGEBRA_TOL; the error-estimate test must not.
+#[test]
+fn fixed_point_amplitude_near_onset_is_the_cubic_root() {
+    let f = [
+        0.5,
+        0.5,
+        0.5,
+        1.3211322733550133,
+        0.5,
+        1.4577696132226465,
+        0.5,
+        0.5,
+        1.2818536372043277,
+        0.5,
+        0.5,
+        0.5,
+        0.5,
+        0.5,
+    ];
+    let case = scaled_case(false, f, 0.022764371319204557, -0.25898050426560093, 0.0);
+    assert!(case.validate_3dof().is_ok(), "{:?}", case.validate_3dof());
+    let b = BarredDerivatives::from_case(&case);
+    let roots = cubic_solutions(&b).expect("one admissible root");
+    assert_eq!(roots.len(), 1, "{roots:?}");
+    let r = roots[0];
+    // The case is the one described above (so that it keeps testing the ill-conditioned A).
+    assert!(r.amplitude < 1e-2, "{r:?}");
+    assert!((b.l.r / (b.l.p0 + r.h * b.l.r)).abs() > 500.0, "{r:?}");
+    let fp = fixed_point(&b, case.flight.alpha_s.sin(), FIXED_POINT_MAX_ITERATIONS).expect("converges");
+    for (x, y) in [
+        (fp.amplitude, r.amplitude),
+        (fp.omega, r.omega),
+        (fp.g, r.g),
+        (fp.h, r.h),
+    ] {
+        assert!(rel(x, y).abs() < ALGEBRA_TOL, "fixed point {fp:?} vs cubic {r:?}");
+    }
+}
