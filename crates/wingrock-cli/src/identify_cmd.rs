@@ -146,7 +146,7 @@ fn identified_rows(
     alphas: &[f64],
     k0: f64,
     out_dir: Option<&Path>,
-) -> Result<(Vec<Row>, usize), String> {
+) -> Result<(Vec<Row>, Vec<(f64, String)>, usize), String> {
     let at = |e: String| format!("{}: {e}", case.display());
     check(alphas, k0).map_err(at)?;
     let cache_path = out_dir.map(|d| d.join("identified.json"));
@@ -171,14 +171,21 @@ fn identified_rows(
             })
         })
         .collect();
+    // one α that fails (a wake blow-up in one forced roll, say) is a failed point with its
+    // reason, never the end of the others: they are computed, cached and reported
     let mut rows = Vec::with_capacity(alphas.len());
     let mut fresh = Vec::new();
-    for r in results {
-        let (row, id) = r.map_err(at)?;
-        rows.push(row);
-        fresh.extend(id);
+    let mut failed = Vec::new();
+    for (r, &a) in results.into_iter().zip(alphas) {
+        match r {
+            Ok((row, id)) => {
+                rows.push(row);
+                fresh.extend(id);
+            }
+            Err(e) => failed.push((a, e)),
+        }
     }
-    let cached = alphas.len() - fresh.len();
+    let cached = rows.len() - fresh.len();
     if let (Some(dir), Some(p)) = (out_dir, cache_path) {
         if !fresh.is_empty() {
             std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -195,7 +202,29 @@ fn identified_rows(
             );
         }
     }
-    Ok((rows, cached))
+    if rows.is_empty() {
+        let (a, e) = &failed[0];
+        return Err(at(format!(
+            "no angle of attack could be identified; the first, {a} deg: {e}"
+        )));
+    }
+    Ok((rows, failed, cached))
+}
+
+/// The failed angles as JSON objects `{alpha_deg, status: "error", reason}`.
+fn failed_json(failed: &[(f64, String)]) -> Vec<serde_json::Value> {
+    failed
+        .iter()
+        .map(|(a, e)| serde_json::json!({"alpha_deg": a, "status": "error", "reason": e}))
+        .collect()
+}
+
+/// The failed angles as text lines.
+fn failed_text(failed: &[(f64, String)]) -> String {
+    failed
+        .iter()
+        .map(|(a, e)| format!("  alpha {a:.2}: error: {e}\n"))
+        .collect()
 }
 
 /// Run the command; returns the text for stdout.
@@ -211,14 +240,20 @@ pub fn identify(
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(DEFAULT_K0);
-    let (rows, _) = identified_rows(case, &text, &alphas, k0, out_dir)?;
+    let (rows, failed, _) = identified_rows(case, &text, &alphas, k0, out_dir)?;
     if let Some(dir) = out_dir {
         let p = dir.join("identified.toml");
         let t = table_case(&raw, &rows, case, None)?;
         std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     if json {
-        return serde_json::to_string(&rows)
+        let mut v: Vec<serde_json::Value> = rows
+            .iter()
+            .map(serde_json::to_value)
+            .collect::<Result<_, _>>()
+            .map_err(|e| format!("json: {e}"))?;
+        v.extend(failed_json(&failed));
+        return serde_json::to_string(&v)
             .map(|s| s + "\n")
             .map_err(|e| format!("json: {e}"));
     }
@@ -229,6 +264,7 @@ pub fn identify(
         raw.name.as_deref().unwrap_or("unsteady case")
     );
     s.push_str(&rows_table(&rows));
+    s.push_str(&failed_text(&failed));
     Ok(s)
 }
 
@@ -547,7 +583,7 @@ pub(crate) fn unsteady_sweep(
         crate::sweep_cmd::check_out_dir(dir)?;
     }
     let raw = IdentifySource::parse(text).map_err(|e| at(e.to_string()))?;
-    let (rows, _) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
+    let (rows, failed, _) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
     if let Some(dir) = out {
         let p = dir.join("identified.toml");
         let t = table_case(&raw, &rows, path, None)?;
@@ -560,9 +596,25 @@ pub(crate) fn unsteady_sweep(
     let result =
         wingrock_sweep::run(&case.spec, crate::sweep_cmd::progress()?.as_ref()).map_err(|e| at(e.to_string()))?;
     let mut report = crate::sweep_cmd::finish(&path.display().to_string(), &case, &result, out, json, csv_out)?;
+    // the angles whose identification failed: error points of the sweep
+    report.points += failed.len();
+    report.failed += failed.len();
+    if report.first_error.is_none() {
+        report.first_error = failed
+            .first()
+            .map(|(a, e)| format!("{}: alpha = {a} deg: {e}", path.display()));
+    }
+    if json && !failed.is_empty() {
+        let mut v: serde_json::Value = serde_json::from_str(&report.text).map_err(|e| format!("json: {e}"))?;
+        if let Some(arr) = v.as_array_mut() {
+            arr.extend(failed_json(&failed));
+        }
+        report.text = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
+    }
     if !us.free_roll {
         if !json && !csv_out {
             report.text.push_str(&rows_table(&rows));
+            report.text.push_str(&failed_text(&failed));
         }
         return Ok(report);
     }
@@ -598,6 +650,7 @@ pub(crate) fn unsteady_sweep(
     }
     if !json && !csv_out {
         report.text.push_str(&rows_table(&rows));
+        report.text.push_str(&failed_text(&failed));
         report.text.push_str(&free_roll_table(&free));
     }
     Ok(report)

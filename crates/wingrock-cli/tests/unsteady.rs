@@ -265,3 +265,34 @@ fn unsteady_sweep_keys_are_checked() {
         assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
 }
+
+/// One α whose identification fails (here a node-speed limit of 1.5 V, which the wake near the
+/// edges passes at α = 60° but not at 5°) is an error point with its reason: the other α is
+/// still identified, predicted, cached and printed, and the exit status is 0.
+#[test]
+fn unsteady_sweep_keeps_the_angles_that_did_not_fail() {
+    let text = SMALL.replace("alpha_deg = 20.0", "alpha_deg = [5.0, 60.0]")
+        + "max_node_speed = 1.5\n[model]\naero = \"unsteady\"\n";
+    let path = temp_case("unsteady_sweep_one_fails", &text);
+    let dir = path.with_extension("out");
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = run(&[
+        "sweep",
+        path.to_str().unwrap(),
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let points = v.as_array().unwrap();
+    assert_eq!(points.len(), 2, "{v}");
+    assert_eq!(points[0]["alpha_deg"].as_f64(), Some(5.0));
+    assert_ne!(points[0]["status"], "error", "{v}");
+    assert_eq!(points[1]["alpha_deg"].as_f64(), Some(60.0));
+    assert_eq!(points[1]["status"], "error");
+    assert!(points[1]["reason"].as_str().unwrap().contains("wake blow-up"), "{v}");
+    // the good angle is in the cache
+    let cache = std::fs::read_to_string(dir.join("identified.json")).unwrap();
+    assert_eq!(cache.matches("\"key\"").count(), 1, "{cache}");
+}
