@@ -624,8 +624,10 @@ pub(crate) fn unsteady_sweep(
         .map(|&a| free_roll_one(path, text, a))
         .collect();
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
+    // --json prints the point array; results.json holds it under "points"
     let attach = |v: &mut serde_json::Value| -> Result<(), String> {
-        for obj in v.as_array_mut().into_iter().flatten() {
+        let points = if v.is_array() { Some(v) } else { v.get_mut("points") };
+        for obj in points.and_then(|p| p.as_array_mut()).into_iter().flatten() {
             let a = obj["alpha_deg"].as_f64().unwrap_or(f64::NAN);
             if let Some(f) = free.iter().find(|f| near(f.alpha_deg, a)) {
                 obj["free_roll"] = serde_json::to_value(f).map_err(|e| format!("json: {e}"))?;

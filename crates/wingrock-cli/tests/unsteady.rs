@@ -225,6 +225,12 @@ fn unsteady_sweep_identifies_predicts_and_confirms_by_free_roll() {
         // a number only for a settled cycle, never for a run that grew or decayed
         assert_eq!(f["amplitude_deg"].is_number(), status == "limit_cycle", "{f}");
     }
+    // results.json carries the same free_roll objects under its "points"
+    let saved: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    for (s, p) in saved["points"].as_array().unwrap().iter().zip(points) {
+        assert_eq!(s["free_roll"], p["free_roll"], "{s}");
+    }
     for file in [
         "results.csv",
         "results.json",
