@@ -139,14 +139,14 @@ fn check(alphas: &[f64], k0: f64) -> Result<(), String> {
 
 /// The identification at every α: from the cache in `out_dir` where an entry's key matches,
 /// otherwise computed (parallel over α, and over the design inside) and written back. Returns
-/// the rows with the theory on the case's rig, and how many came from the cache.
+/// the rows with the theory on the case's rig, and the angles that failed with their reasons.
 fn identified_rows(
     case: &Path,
     text: &str,
     alphas: &[f64],
     k0: f64,
     out_dir: Option<&Path>,
-) -> Result<(Vec<Row>, Vec<(f64, String)>, usize), String> {
+) -> Result<(Vec<Row>, Vec<(f64, String)>), String> {
     let at = |e: String| format!("{}: {e}", case.display());
     check(alphas, k0).map_err(at)?;
     let cache_path = out_dir.map(|d| d.join("identified.json"));
@@ -208,7 +208,7 @@ fn identified_rows(
             "no angle of attack could be identified; the first, {a} deg: {e}"
         )));
     }
-    Ok((rows, failed, cached))
+    Ok((rows, failed))
 }
 
 /// The failed angles as JSON objects `{alpha_deg, status: "error", reason}`.
@@ -240,10 +240,10 @@ pub fn identify(
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(DEFAULT_K0);
-    let (rows, failed, _) = identified_rows(case, &text, &alphas, k0, out_dir)?;
+    let (rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir)?;
     if let Some(dir) = out_dir {
         let p = dir.join("identified.toml");
-        let t = table_case(&raw, &rows, case, None)?;
+        let t = table_case(&raw, &rows, case)?;
         std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
     if json {
@@ -442,7 +442,7 @@ fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) ->
 
 /// The identified table as a case for `wingrock predict` and `wingrock sweep` (the user-data
 /// derivative-table path), with the rig of the source case.
-fn table_case(raw: &IdentifySource, rows: &[Row], case: &Path, extra: Option<&str>) -> Result<String, String> {
+fn table_case(raw: &IdentifySource, rows: &[Row], case: &Path) -> Result<String, String> {
     let mut rows: Vec<&Row> = rows.iter().collect();
     rows.sort_by(|a, b| a.alpha_deg.total_cmp(&b.alpha_deg));
     // the reference values come with the identified rows: no lattice is built again for them
@@ -497,9 +497,6 @@ fn table_case(raw: &IdentifySource, rows: &[Row], case: &Path, extra: Option<&st
     let _ = writeln!(s, "Cl_pbeta = {}", list(&|r| r.cl_pbeta));
     let _ = writeln!(s, "Cl_pp = {}", list(&|r| r.cl_pp));
     let _ = writeln!(s, "[model]\ndof = 1");
-    if let Some(x) = extra {
-        s.push_str(x);
-    }
     Ok(s)
 }
 
@@ -583,14 +580,13 @@ pub(crate) fn unsteady_sweep(
         crate::sweep_cmd::check_out_dir(dir)?;
     }
     let raw = IdentifySource::parse(text).map_err(|e| at(e.to_string()))?;
-    let (rows, failed, _) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
+    let (rows, failed) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
+    // the theory: the identified table through the ordinary sweep (and a file for a rerun)
+    let table = table_case(&raw, &rows, path)?;
     if let Some(dir) = out {
         let p = dir.join("identified.toml");
-        let t = table_case(&raw, &rows, path, None)?;
-        std::fs::write(&p, t).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        std::fs::write(&p, &table).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
     }
-    // the theory: the identified table through the ordinary sweep
-    let table = table_case(&raw, &rows, path, None)?;
     let case =
         wingrock_case::SweepCase::parse(&table, "identified").map_err(|e| at(format!("the identified table: {e}")))?;
     let result =
