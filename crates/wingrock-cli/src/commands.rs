@@ -503,8 +503,9 @@ pub fn simulate(
             status: verdict_label(m.verdict),
             settled: m.settled,
             stop: Some(m.stop),
-            amplitude_deg: Some(m.amplitude_peak.to_degrees()),
-            amplitude1_deg: Some(m.amplitude_first_harmonic.to_degrees()),
+            // no complete cycle, no measured amplitude (a run stopped inside its first swing)
+            amplitude_deg: Some(m.amplitude_peak.to_degrees()).filter(|_| m.cycles > 0),
+            amplitude1_deg: Some(m.amplitude_first_harmonic.to_degrees()).filter(|_| m.cycles > 0),
             // a motion that decays to rest has no cycle whose period could be reported
             period_s: m.period.filter(|_| m.verdict != Verdict::Decays),
             phi_mean_deg: Some(m.phi_mean.to_degrees()),

@@ -92,6 +92,16 @@ fn the_step_budget_is_user_settable() {
     assert_eq!(v[0]["stop"], "step_budget");
     assert!(v[0]["steps"].as_u64().unwrap() <= 2000);
     assert_ne!(v[0]["status"], "limit_cycle");
+    // Budgets that stop the run inside its first swing (the fixture's period is ~1.07 s and
+    // DOPRI5 takes ~200 steps per period, so 1, 10 and 100 steps stay below one cycle): no
+    // evidence of decay or divergence exists, so the verdict is unresolved and no amplitude or
+    // period is reported.
+    for n in ["1", "10", "100"] {
+        let v = run_json(&["simulate", path.to_str().unwrap(), "--max-steps", n, "--json"]);
+        assert_eq!(v[0]["cycles"], 0, "{n}: {}", v[0]);
+        assert_eq!(v[0]["status"], "unresolved", "{n}: {}", v[0]);
+        assert!(v[0]["amplitude_deg"].is_null() && v[0]["period_s"].is_null(), "{n}: {}", v[0]);
+    }
     // The run-wide budget: the reference point takes ~6e4 steps, so 1e5 covers the first of
     // four and part of the second; the rest are error rows, and the run still exits 0.
     let four = temp_case(

@@ -72,8 +72,14 @@
 //! cycle is below [`amplitude_floor`] and at most [`NOISE_DECAY_FRACTION`] of the largest
 //! amplitude seen (it decayed into the noise floor, where neither decay test can fire), else
 //! [`Verdict::Unresolved`] (an unsettled amplitude is no evidence of a cycle); without any
-//! cycle (a creep), [`Verdict::Decays`] if every rate has fallen from its largest value, else
-//! (one is still growing) [`Verdict::Diverges`].
+//! cycle (a creep), [`Verdict::Decays`] if every rate has fallen to [`NOISE_DECAY_FRACTION`]
+//! of its largest value (a decade: an oscillation cannot do that, its rate and acceleration are
+//! in quadrature). Otherwise the direction of a creep counts as evidence only after
+//! [`CREEP_PERIODS`] would-be periods $2\pi T_0$, $T_0 = \sqrt{|\varphi_0/\ddot\varphi_0|}$ (the
+//! period of a linear oscillator released from rest at $\varphi_0$), in which an oscillation
+//! would have completed its cycles: then [`Verdict::Decays`] if every rate has fallen from its
+//! largest value, [`Verdict::Diverges`] if one is still at it. A run stopped earlier (inside its
+//! first swing) is [`Verdict::Unresolved`].
 
 use crate::eom::{RollModel, ThreeDof};
 use crate::error::{DynamicsError, finite, positive};
@@ -467,6 +473,7 @@ fn run<S: OdeSystem<N>, const N: usize>(
     let started = Instant::now();
     let mut solver = Dopri5::new(sys, 0.0, y0, iopts)?;
     let f0 = *solver.f();
+    let creep = creep_time(y0[ch.phi], f0[ch.p]);
     let mut max_rate = [0.0f64; N];
     for &i in ch.rest {
         max_rate[i] = f0[i].abs();
@@ -498,7 +505,7 @@ fn run<S: OdeSystem<N>, const N: usize>(
         };
         if let Some(stop) = budget_stop {
             break Outcome {
-                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
+                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), solver.t() / creep, ch),
                 stop,
             };
         }
@@ -507,7 +514,7 @@ fn run<S: OdeSystem<N>, const N: usize>(
             // Rejected steps inside one call count against the budget too.
             Err(DynamicsError::TooManySteps { .. }) => {
                 break Outcome {
-                    verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
+                    verdict: unsettled_verdict(&amps, &max_rate, solver.f(), solver.t() / creep, ch),
                     stop: StopReason::StepBudget,
                 };
             }
@@ -611,7 +618,7 @@ fn run<S: OdeSystem<N>, const N: usize>(
         }
         if t >= opts.max_time {
             break Outcome {
-                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), ch),
+                verdict: unsettled_verdict(&amps, &max_rate, solver.f(), solver.t() / creep, ch),
                 stop: StopReason::MaxTime,
             };
         }
@@ -688,10 +695,18 @@ fn run<S: OdeSystem<N>, const N: usize>(
 
 /// The verdict of a run stopped before settling (cycles, time, a budget or stiffness).
 ///
-/// Without a complete cycle the motion is a creep, classified by whether every rate has fallen
-/// from its largest value (slowing down: [`Verdict::Decays`]) or one is still at it (still
-/// growing: [`Verdict::Diverges`]). With cycles, [`unsettled_cycle_verdict`].
-fn unsettled_verdict<const N: usize>(amps: &[f64], max_rate: &[f64; N], f: &[f64; N], ch: &Channels) -> Verdict {
+/// Without a complete cycle the motion is a creep, and a verdict needs evidence (module docs):
+/// every rate a decade below its largest value ([`Verdict::Decays`]), or a run longer than
+/// [`CREEP_PERIODS`] would-be periods $2\pi T_0$ (`creep_time`, s), whose rates have all fallen
+/// ([`Verdict::Decays`]) or not ([`Verdict::Diverges`]); otherwise [`Verdict::Unresolved`].
+/// With cycles, [`unsettled_cycle_verdict`].
+fn unsettled_verdict<const N: usize>(
+    amps: &[f64],
+    max_rate: &[f64; N],
+    f: &[f64; N],
+    elapsed_over_creep_time: f64,
+    ch: &Channels,
+) -> Verdict {
     if !amps.is_empty() {
         return unsettled_cycle_verdict(amps);
     }
@@ -701,10 +716,31 @@ fn unsettled_verdict<const N: usize>(amps: &[f64], max_rate: &[f64; N], f: &[f64
         .filter(|&&i| max_rate[i] > 0.0)
         .map(|&i| f[i].abs() / max_rate[i])
         .fold(0.0f64, f64::max);
-    if rate_fraction < 1.0 {
+    if rate_fraction <= NOISE_DECAY_FRACTION {
+        Verdict::Decays
+    } else if elapsed_over_creep_time < 1.0 {
+        Verdict::Unresolved
+    } else if rate_fraction < 1.0 {
         Verdict::Decays
     } else {
         Verdict::Diverges
+    }
+}
+
+/// Would-be periods a cycle-free run must last before its direction counts as a verdict (the
+/// module docs): two, so that an oscillation softened to twice the period of its initial
+/// linearisation still completes a cycle first.
+pub const CREEP_PERIODS: f64 = 2.0;
+
+/// $2\pi T_0$ times [`CREEP_PERIODS`], s, with $T_0 = \sqrt{|\varphi_0/\ddot\varphi_0|}$ from the
+/// initial state; infinite (no creep verdict by time) when the start has no roll or no roll
+/// acceleration.
+fn creep_time(phi0: f64, phi_ddot0: f64) -> f64 {
+    let t0 = (phi0 / phi_ddot0).abs().sqrt();
+    if t0.is_finite() && t0 > 0.0 {
+        CREEP_PERIODS * std::f64::consts::TAU * t0
+    } else {
+        f64::INFINITY
     }
 }
 

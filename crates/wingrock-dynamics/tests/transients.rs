@@ -136,25 +136,34 @@ fn slow_contraction_settles_within_tolerance() {
 }
 
 /// A creep (φ̈ = −10⁻⁵φ − φ̇: modes −10⁻⁵ and −1 s⁻¹) has no cycle and needs ~1.6e6 s to come
-/// to rest; stopped at max_time it says so, and says which way it is going.
+/// to rest; stopped at max_time it says so, and says which way it is going once it has run
+/// past two would-be periods 2π T0, T0 = √|φ0/φ̈0| = √(1e5) ≈ 316 s (≈ 3974 s): before that an
+/// oscillation could still be inside its first swing, and the verdict is unresolved.
 #[test]
 fn creep_stopped_at_max_time_is_labelled() {
-    let opts = SimOptions {
-        max_time: 1000.0,
-        ..Default::default()
-    };
+    for (max_time, early) in [(1000.0, true), (1.0e4, false)] {
+        let opts = SimOptions {
+            max_time,
+            ..Default::default()
+        };
+        creep_case(&opts, early);
+    }
+}
+
+fn creep_case(opts: &SimOptions, early: bool) {
     for (a1, want) in [(-1e-5, Verdict::Decays), (1e-5, Verdict::Diverges)] {
         let m = PolynomialRoll {
             phi: a1,
             phi_dot: -1.0,
             ..Default::default()
         };
-        let r = simulate_roll(&m, 0.3, 0.0, &opts).unwrap();
+        let want = if early { Verdict::Unresolved } else { want };
+        let r = simulate_roll(&m, 0.3, 0.0, opts).unwrap();
         assert_eq!(
             (r.verdict, r.stop, r.settled, r.cycles),
             (want, StopReason::MaxTime, false, 0),
             "{r:?}"
         );
-        assert!(r.time >= 1000.0);
+        assert!(r.time >= opts.max_time);
     }
 }
