@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
 use wingrock_case::IdentifySource;
-use wingrock_unsteady::{IdentifiedDerivatives, Motion};
+use wingrock_unsteady::{CycleResponse, IdentifiedDerivatives, LagFit, LagSplit, Motion};
 
 /// The forced-roll design at reference reduced frequency `k0`: three amplitudes at `k0` separate
 /// the amplitude terms, one at `2 k0` the rate term (docs/unsteady.md, identification). The
@@ -40,6 +40,14 @@ struct Identified {
     key: String,
     alpha_deg: f64,
     derivatives: IdentifiedDerivatives,
+    /// The attached twins of the design's cycles (leading-edge separation off), from which the
+    /// lag candidates are fitted, or why there are none. An entry written before the lag
+    /// candidates has neither: the twins alone are then run and the entry rewritten, since the
+    /// separated cycles it holds are unchanged.
+    #[serde(default)]
+    attached: Option<Vec<CycleResponse>>,
+    #[serde(default)]
+    attached_note: Option<String>,
     /// The lattice's reference area and span in the case's units (for the written table).
     reference_area: f64,
     reference_span: f64,
@@ -77,10 +85,26 @@ struct Row {
     polynomial_period_s: Option<f64>,
     polynomial_stable: Option<bool>,
     polynomial_note: Option<String>,
+    /// The third candidate, a first-order lag (the Goman-Khrabrov form,
+    /// `wingrock_unsteady::lag`), fitted to the same cycles and their attached twins: on the
+    /// vortex increment over the attached lattice, and on the whole moment.
+    lag_vortex: LagRow,
+    lag_total: LagRow,
     #[serde(skip)]
     reference_area: f64,
     #[serde(skip)]
     reference_span: f64,
+}
+
+/// One lag candidate of a row: the fit (null with the reason in `note` when refused) and its
+/// first-harmonic cycle on the rig.
+#[derive(Debug, Clone, Serialize)]
+struct LagRow {
+    fit: Option<LagFit>,
+    amplitude_deg: Option<f64>,
+    period_s: Option<f64>,
+    stable: Option<bool>,
+    note: Option<String>,
 }
 
 /// The cache file: one entry per identified α, each with its own key, so that a rerun with more
@@ -163,8 +187,10 @@ fn identified_rows(
                 let key = key_of(&setup, a, k0);
                 let hit = stored.entries.iter().find(|e| e.key == key).cloned();
                 let (id, fresh) = match hit {
-                    Some(e) => (e, false),
-                    None => (identify_one(&setup, a, k0, key)?, true),
+                    Some(e) if e.attached.is_some() || e.attached_note.is_some() => (e, false),
+                    // an entry from before the lag candidate: only the attached cycles run
+                    Some(e) => (with_lag(&setup, e), true),
+                    None => (with_lag(&setup, identify_one(&setup, a, k0, key)?), true),
                 };
                 let row = theory_row(&setup, rig, &id);
                 Ok((row, fresh.then_some(id)))
@@ -312,6 +338,44 @@ fn rows_table(rows: &[Row]) -> String {
             r.polynomial_period_s.map_or("-".into(), |p| format!("{p:.3}")),
         );
     }
+    for (title, pick) in [
+        (
+            "lag candidate on the vortex increment over the attached lattice (Goman-Khrabrov form, tau in c_r/V):",
+            (|r: &Row| &r.lag_vortex) as fn(&Row) -> &LagRow,
+        ),
+        (
+            "lag candidate on the whole moment (Goman-Khrabrov form, tau in c_r/V):",
+            |r: &Row| &r.lag_total,
+        ),
+    ] {
+        let _ = writeln!(
+            s,
+            "{title}\n{:>7} {:>9} {:>9} {:>7} {:>9} {:>9} {:>9} {:>10} {:>9}",
+            "alpha", "Clb_att", "Clp_att", "tau", "K1", "K3", "resid", "lag A", "P s"
+        );
+        for r in rows {
+            let l = pick(r);
+            let Some(f) = &l.fit else { continue };
+            let _ = writeln!(
+                s,
+                "{:>7.2} {:>9.4} {:>9.4} {:>7.3} {:>9.4} {:>9.3} {:>9.1e} {:>10} {:>9}",
+                r.alpha_deg,
+                f.cl_beta_attached,
+                f.cl_p_attached,
+                f.tau,
+                f.k1,
+                f.k3,
+                f.damping_residual,
+                l.amplitude_deg.map_or("-".into(), |a| format!("{a:.2}")),
+                l.period_s.map_or("-".into(), |p| format!("{p:.3}")),
+            );
+        }
+        for r in rows {
+            if let Some(n) = &pick(r).note {
+                let _ = writeln!(s, "  alpha {:.2} (lag): {n}", r.alpha_deg);
+            }
+        }
+    }
     for r in rows.iter().filter(|r| r.polynomial_note.is_some()) {
         let _ = writeln!(
             s,
@@ -356,9 +420,70 @@ fn identify_one(
         key,
         alpha_deg,
         derivatives,
+        attached: None,
+        attached_note: None,
         reference_area: s_ref * c_r * c_r,
         reference_span: b_ref * c_r,
     })
+}
+
+/// Run the attached twins of an identification's separated cycles (the data of the lag
+/// candidates); a refusal is kept as the entry's note, never an error of the α.
+fn with_lag(setup: &crate::unsteady_cmd::Setup, mut id: Identified) -> Identified {
+    match setup.lattice.attached_twins(&id.derivatives.design, CYCLES) {
+        Ok(a) => {
+            id.attached = Some(a);
+            id.attached_note = None;
+        }
+        Err(e) => {
+            id.attached = None;
+            id.attached_note = Some(format!("no lag model: {e}"));
+        }
+    }
+    id
+}
+
+/// One lag candidate on the rig (`c1` and the time unit when the case has one).
+fn lag_row(id: &Identified, split: LagSplit, b_ref: f64, rig: Option<(f64, Option<f64>)>) -> LagRow {
+    let mut row = LagRow {
+        fit: None,
+        amplitude_deg: None,
+        period_s: None,
+        stable: None,
+        note: id.attached_note.clone(),
+    };
+    let Some(att) = &id.attached else { return row };
+    let alpha = id.alpha_deg.to_radians();
+    let fit = match wingrock_unsteady::fit_lag(alpha, b_ref, &id.derivatives.design, att, split) {
+        Ok(f) => f,
+        Err(e) => {
+            row.note = Some(format!("no lag model: {e}"));
+            return row;
+        }
+    };
+    row.fit = Some(fit);
+    let Some((c1, unit)) = rig else {
+        row.note = Some("no cycle: the case has no rig".into());
+        return row;
+    };
+    match fit.cycle(c1, alpha, b_ref) {
+        Some(c) => match c.amplitude {
+            Some(a) => {
+                row.amplitude_deg = Some(a.to_degrees());
+                row.period_s = unit.map(|u| 2.0 * std::f64::consts::PI / c.omega * u);
+                row.stable = Some(c.stable);
+                if a > std::f64::consts::FRAC_PI_2 {
+                    row.note = Some(format!(
+                        "the lag model's amplitude {:.0} deg is beyond 90 deg: no bounded wing rock",
+                        a.to_degrees()
+                    ));
+                }
+            }
+            None => row.note = Some("no limit cycle: the lag model's damping has no zero below 180 deg".into()),
+        },
+        None => row.note = Some("no limit cycle: the lag model's stiffness does not restore".into()),
+    }
+    row
 }
 
 fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) -> Row {
@@ -417,7 +542,13 @@ fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) ->
         }
         _ => p_note = Some("no cycle: the case has no rig".into()),
     }
+    let lag_rig = match (&setup.motion, rig) {
+        (Motion::FreeRoll(f), true) => Some((f.c1, setup.time_unit_s)),
+        _ => None,
+    };
     Row {
+        lag_vortex: lag_row(id, LagSplit::VortexIncrement, b_ref, lag_rig),
+        lag_total: lag_row(id, LagSplit::TotalMoment, b_ref, lag_rig),
         polynomial_a: pf.a,
         polynomial_residual: pf.residual,
         polynomial_amplitude_deg: p_amp,

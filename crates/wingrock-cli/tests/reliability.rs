@@ -100,7 +100,11 @@ fn the_step_budget_is_user_settable() {
         let v = run_json(&["simulate", path.to_str().unwrap(), "--max-steps", n, "--json"]);
         assert_eq!(v[0]["cycles"], 0, "{n}: {}", v[0]);
         assert_eq!(v[0]["status"], "unresolved", "{n}: {}", v[0]);
-        assert!(v[0]["amplitude_deg"].is_null() && v[0]["period_s"].is_null(), "{n}: {}", v[0]);
+        assert!(
+            v[0]["amplitude_deg"].is_null() && v[0]["period_s"].is_null(),
+            "{n}: {}",
+            v[0]
+        );
     }
     // The run-wide budget: the reference point takes ~6e4 steps, so 1e5 covers the first of
     // four and part of the second; the rest are error rows, and the run still exits 0.

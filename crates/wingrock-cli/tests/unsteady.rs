@@ -164,6 +164,14 @@ fn identify_writes_a_table_case_that_predict_runs_and_reruns_from_the_cache() {
         }
         // a restoring roll stiffness: the in-phase loop of a flat delta at alpha > 0
         assert!(r["Cl_beta"].as_f64().unwrap() < 0.0, "{r}");
+        // the lag candidates: fitted with a positive time constant, or refused with the reason
+        for split in ["lag_vortex", "lag_total"] {
+            let l = &r[split];
+            match l["fit"]["tau"].as_f64() {
+                Some(tau) => assert!(tau > 0.0, "{r}"),
+                None => assert!(l["note"].as_str().is_some_and(|n| n.contains("lag")), "{r}"),
+            }
+        }
     }
     let table = std::fs::read_to_string(dir.join("identified.toml")).unwrap();
     assert!(
@@ -182,6 +190,21 @@ fn identify_writes_a_table_case_that_predict_runs_and_reruns_from_the_cache() {
         String::from_utf8_lossy(&second.stderr)
     );
     assert_eq!(first.stdout, second.stdout);
+    // an entry written before the lag candidates (no `attached`) keeps its separated
+    // cycles: only the attached twins run, and the answer is the same, bit for bit
+    let cache_path = dir.join("identified.json");
+    let mut cache: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&cache_path).unwrap()).unwrap();
+    for e in cache["entries"].as_array_mut().unwrap() {
+        let e = e.as_object_mut().unwrap();
+        e.remove("attached");
+        e.remove("attached_note");
+    }
+    std::fs::write(&cache_path, serde_json::to_string(&cache).unwrap()).unwrap();
+    let third = run(&args);
+    assert!(third.status.success());
+    assert_eq!(first.stdout, third.stdout);
+    let refilled = std::fs::read_to_string(&cache_path).unwrap();
+    assert!(refilled.contains("\"attached\""), "{refilled}");
 }
 
 /// `[model] aero = "unsteady"` in a sweep: the identification, the theory through the ordinary

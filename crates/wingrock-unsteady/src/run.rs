@@ -214,7 +214,21 @@ impl UnsteadyLattice {
             89.0,
             "an angle of attack in degrees within (-90, 90)",
         )?;
-        let lattice = RingLattice::new(geometry, spec)?;
+        Ok(Self::from_lattice(RingLattice::new(geometry, spec)?, alpha, options))
+    }
+
+    /// The same lattice and angle of attack with other options (for example leading-edge
+    /// separation off, for the attached part of a lag model), factored anew.
+    pub fn with_options(&self, options: UnsteadyOptions) -> Result<Self, UnsteadyError> {
+        Ok(Self::from_lattice(
+            self.lattice.clone(),
+            self.alpha,
+            options.validated()?,
+        ))
+    }
+
+    /// Factor `lattice` at `alpha` (rad) with validated `options`.
+    fn from_lattice(lattice: RingLattice, alpha: f64, options: UnsteadyOptions) -> Self {
         let n = lattice.len();
         let (_, n_cols) = lattice.shape();
         let segments = lattice.segments();
@@ -254,7 +268,7 @@ impl UnsteadyLattice {
         let unit = [col(0), col(1), col(2), col(3)];
         let unit_w = unit.each_ref().map(|u| bound_matvec(&bound_w, u, segments.len()));
         let core = options.core_fraction * lattice.panel_size;
-        Ok(Self {
+        Self {
             lu,
             unit,
             unit_w,
@@ -268,7 +282,7 @@ impl UnsteadyLattice {
             options,
             core,
             alpha,
-        })
+        }
     }
 
     /// The ring lattice.
