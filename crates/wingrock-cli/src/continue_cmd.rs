@@ -10,8 +10,8 @@ use std::fmt::Write as _;
 use std::path::Path;
 use wingrock_case::{PredictCase, num};
 use wingrock_continuation::{
-    BranchEnd, BranchStart, CaseFamily, ContinuationOptions, CycleStart, Diagram, FirstOrderMethod, Parameter,
-    ParameterRange, SpecialKind, diagram,
+    BranchEnd, BranchStart, CaseFamily, ContinuationError, ContinuationOptions, CycleStart, Diagram, FirstOrderMethod,
+    Parameter, ParameterRange, SpecialKind, TabulatedAlphaFamily, diagram, diagram_piecewise,
 };
 use wingrock_dynamics::{Case, Kinematics};
 use wingrock_solver::{Dof, Method, Outcome, PredictOptions, predict};
@@ -25,10 +25,31 @@ struct LoadedCase {
     kinematics: Kinematics,
     /// More than one α in the file: the first is the base case.
     alphas: usize,
+    /// A `[derivatives]` table against α (rad) and its range: the case is continued in α with
+    /// the derivatives interpolated at each α.
+    table: Option<(wingrock_aero::DerivativeTable, (f64, f64))>,
 }
 
 /// Read the case through the CLI's case reader (the one call to re-point).
 fn load(path: &Path) -> Result<LoadedCase, String> {
+    // a table against α is a sweep case (the derivative-set reader refuses its
+    // `derivatives.alpha_deg`): read it as one and take its α family
+    let text = crate::case::read_case_text(path)?;
+    if let Err(wingrock_case::CaseError::NotUsedHere { key, .. }) = PredictCase::parse(&text, "continue", "continue")
+        && key == "derivatives.alpha_deg"
+    {
+        let sc = wingrock_case::SweepCase::parse(&text, "continue").map_err(|e| format!("{}: {e}", path.display()))?;
+        let src = sc.table_family().map_err(|e| format!("{}: {e}", path.display()))?;
+        return Ok(LoadedCase {
+            name: sc.name.clone(),
+            case: src.case,
+            dof: src.dof,
+            method: src.method,
+            kinematics: src.kinematics,
+            alphas: sc.alphas_deg.len(),
+            table: Some((src.table, src.alpha_range)),
+        });
+    }
     let cf = crate::case::load_file(path, |t, n| PredictCase::parse(t, n, "continue"), |c| &c.notes)?;
     let alpha_deg = *cf
         .alphas_deg
@@ -42,6 +63,7 @@ fn load(path: &Path) -> Result<LoadedCase, String> {
         method: cf.model.method,
         kinematics: cf.model.kinematics,
         alphas: cf.alphas_deg.len(),
+        table: None,
     })
 }
 
@@ -435,17 +457,40 @@ pub fn continue_cmd(
         name: parameter.to_string(),
         deg,
     };
-    if lc.alphas > 1 {
+    // (a table case's angles only place its base case: the family is the table's α)
+    if lc.alphas > 1 && lc.table.is_none() {
         eprintln!(
             "note: {} lists {} angles of attack; the first is the base case",
             path.display(),
             lc.alphas
         );
     }
-    let family = CaseFamily::new(lc.case, p, lc.dof, lc.kinematics).map_err(|e| e.to_string())?;
     let base = p.get(&lc.case);
-    let (dlo, dhi) = default_range(p, base);
+    let (mut dlo, mut dhi) = default_range(p, base);
     let to_internal = |x: f64| if deg { x.to_radians() } else { x };
+    if let Some((_, (tlo, thi))) = &lc.table {
+        if p != Parameter::Alpha {
+            return Err(format!(
+                "{}: invalid --parameter {parameter}: expected alpha_deg for a [derivatives] table against alpha (its derivatives are functions of alpha; a derivative set continues in any parameter)",
+                path.display()
+            ));
+        }
+        // the table's range bounds the default, and a bound outside it is an error: the
+        // continuation never extrapolates the table
+        (dlo, dhi) = (dlo.max(*tlo), dhi.min(*thi));
+        for (flag, v) in [("--from", from), ("--to", to)] {
+            if let Some(v) = v.map(to_internal)
+                && !(*tlo - 1e-12..=*thi + 1e-12).contains(&v)
+            {
+                return Err(format!(
+                    "invalid {flag} = {}: expected an angle within the derivative table, {} to {} deg",
+                    num(v.to_degrees()),
+                    num(tlo.to_degrees()),
+                    num(thi.to_degrees())
+                ));
+            }
+        }
+    }
     let lo = from.map_or(dlo, to_internal);
     let hi = to.map_or(dhi, to_internal);
     let range = ParameterRange::new(lo, hi).map_err(|e| format!("--from/--to: {e}"))?;
@@ -466,7 +511,35 @@ pub fn continue_cmd(
             }));
         }
     }
-    let d = diagram(&family, &range, &starts, &ContinuationOptions::default()).map_err(|e| e.to_string())?;
+    let opts = ContinuationOptions::default();
+    let d = match &lc.table {
+        None => {
+            let family = CaseFamily::new(lc.case, p, lc.dof, lc.kinematics).map_err(|e| e.to_string())?;
+            diagram(&family, &range, &starts, &opts)
+        }
+        Some((table, (tlo, thi))) => {
+            // the corrector's finite differences probe ~1e-7 rad past a bound at the table's end:
+            // within 1e-5 rad (0.0006 deg) the end row answers, beyond it nothing does
+            let at = |alpha: f64| {
+                let alpha = if alpha > *thi && alpha - thi <= 1e-5 {
+                    *thi
+                } else if alpha < *tlo && tlo - alpha <= 1e-5 {
+                    *tlo
+                } else {
+                    alpha
+                };
+                wingrock_case::derivatives_at(table, alpha).ok_or(ContinuationError::InvalidInput {
+                    field: "alpha",
+                    value: alpha,
+                    expected: "an angle within the derivative table",
+                })
+            };
+            let family = TabulatedAlphaFamily::new(lc.case, lc.dof, lc.kinematics, at).map_err(|e| e.to_string())?;
+            // the linear interpolation kinks the branch at each tabulated angle
+            diagram_piecewise(&family, &range, &starts, &opts, &table.alpha)
+        }
+    }
+    .map_err(|e| e.to_string())?;
     if d.branches.is_empty() {
         let why = d.failed_starts.first().map_or(String::new(), |f| format!(" ({f})"));
         return Err(format!(

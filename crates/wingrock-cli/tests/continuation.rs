@@ -131,3 +131,54 @@ fn bad_parameters_are_one_line_errors() {
     let o = run(&["continue", bad.to_str().unwrap(), "--parameter", "Cl_p0"]);
     assert!(!o.status.success());
 }
+
+/// A `[derivatives]` table against α continues in α through its nodes (the linear
+/// interpolation kinks the branch at each; every piece is continued on its own and joined), to
+/// the table's end. At the node α = 30° the table row is the derivative fixture's set, whose
+/// Eq. 9 amplitude is 0.61598 rad (docs/theory.md §4.1, by hand from the paper's formula): the
+/// exact cycle there agrees within 5e-4 rad, the bound the validation table uses for the
+/// exact cycle against Eq. 9 on this case (its measured gap is 3e-6).
+#[test]
+fn a_derivative_table_continues_in_alpha_through_its_nodes() {
+    let f = fixture("delta80_table_sweep.toml");
+    let v = run_json(&["continue", f.to_str().unwrap(), "--parameter", "alpha_deg", "--json"]);
+    let b = &v["branches"][0];
+    assert_eq!(b["start"], "hopf", "{v}");
+    assert_eq!(b["end"], "parameter_bound", "{}", b["end_detail"]);
+    let pts = b["points"].as_array().unwrap();
+    // the branch stops within a step of the table's end
+    let last = pts.last().unwrap()["parameter"].as_f64().unwrap();
+    assert!(last > 39.9 && last <= 40.0 + 1e-6, "{last}");
+    let at30 = pts
+        .iter()
+        .find(|p| (p["parameter"].as_f64().unwrap() - 30.0).abs() < 1e-9)
+        .expect("a point on the node at 30 deg");
+    let a = at30["amplitude_deg"].as_f64().unwrap().to_radians();
+    assert!((a - 0.61598).abs() < 5e-4, "{a}");
+    // the Hopf point where the table's C_lp0 crosses zero (0 at 20 deg by the table)
+    let hopf = v["special_points"][0]["parameter"].as_f64().unwrap();
+    assert!((hopf - 20.0).abs() < 1e-3, "{hopf}");
+    // a table continues in alpha only, never outside the table
+    for (args, want) in [
+        (vec!["--parameter", "Cl_p0"], "expected alpha_deg"),
+        (vec!["--parameter", "alpha_deg", "--to", "50"], "--to"),
+    ] {
+        let mut a = vec!["continue", f.to_str().unwrap()];
+        a.extend(args.iter().copied());
+        let o = run(&a);
+        assert!(!o.status.success(), "{a:?}");
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert!(err.contains(want), "{a:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+    // a planform is refused with the reason
+    let o = run(&[
+        "continue",
+        fixture("delta80_sweep.toml").to_str().unwrap(),
+        "--parameter",
+        "alpha_deg",
+    ]);
+    assert!(!o.status.success());
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert!(err.contains("derivatives"), "{err}");
+}

@@ -11,7 +11,7 @@ use crate::parameter::Parameter;
 use serde::Serialize;
 use wingrock_asymptotic::{CycleStability, averaging};
 use wingrock_dynamics::{
-    Case, Eq5Roll, Kinematics, PeriodicOrbit, PolynomialRoll, SectionMap, ThreeDof, periodic_orbit_3dof,
+    Case, Derivatives, Eq5Roll, Kinematics, PeriodicOrbit, PolynomialRoll, SectionMap, ThreeDof, periodic_orbit_3dof,
     periodic_orbit_3dof_at, periodic_orbit_roll, periodic_orbit_roll_at, section_coordinates_3dof, section_map_3dof,
     section_map_roll,
 };
@@ -240,6 +240,75 @@ impl Family for CaseFamily {
             }
         }
         out
+    }
+}
+
+/// A case whose derivatives are tabulated against α, continued in α: at each α the derivatives
+/// come from `derivatives_at` (for example the linear interpolation of a `[derivatives]` table,
+/// as the sweep reads it), the rest of the case (flight, mass, reference) from the base case.
+/// The caller keeps the range inside the table: the family does not extrapolate, and an α where
+/// `derivatives_at` fails ends the branch as a corrector failure naming it.
+pub struct TabulatedAlphaFamily<F> {
+    base: CaseFamily,
+    derivatives_at: F,
+}
+
+impl<F: Fn(f64) -> Result<Derivatives, ContinuationError>> TabulatedAlphaFamily<F> {
+    /// The family of `case` (its derivatives replaced at each α by `derivatives_at(α)`, α in
+    /// rad); θ follows α when the case has θ = α.
+    pub fn new(case: Case, dof: Dof, kinematics: Kinematics, derivatives_at: F) -> Result<Self, ContinuationError> {
+        let case = Case {
+            derivatives: derivatives_at(case.flight.alpha_s)?,
+            ..case
+        };
+        Ok(Self {
+            base: CaseFamily::new(case, Parameter::Alpha, dof, kinematics)?,
+            derivatives_at,
+        })
+    }
+
+    /// The derivative-set family frozen at `alpha`: the base case with the derivatives there.
+    pub fn at(&self, alpha: f64) -> Result<CaseFamily, ContinuationError> {
+        Ok(CaseFamily {
+            case: Case {
+                derivatives: (self.derivatives_at)(alpha)?,
+                ..self.base.case
+            },
+            ..self.base
+        })
+    }
+}
+
+impl<F: Fn(f64) -> Result<Derivatives, ContinuationError> + Sync> Family for TabulatedAlphaFamily<F> {
+    fn parameter_name(&self) -> &'static str {
+        self.base.parameter_name()
+    }
+    fn base_value(&self) -> f64 {
+        self.base.base_value()
+    }
+    fn section(&self) -> (usize, usize) {
+        self.base.section()
+    }
+    fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
+        self.at(lambda)?.section_map(lambda, u)
+    }
+    fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError> {
+        self.at(lambda)?.orbit(lambda, u)
+    }
+    fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError> {
+        self.at(lambda)?.shoot(lambda, amplitude_guess)
+    }
+    fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
+        self.base.section_point(orbit)
+    }
+    fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
+        self.at(lambda)?.small_orbit_guess(lambda, amplitude)
+    }
+    fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
+        self.at(lambda)?.linear_growth(lambda)
+    }
+    fn first_order(&self, lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {
+        self.at(lambda).map(|f| f.first_order(lambda)).unwrap_or_default()
     }
 }
 

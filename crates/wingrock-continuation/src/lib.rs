@@ -36,9 +36,12 @@ pub use branch::{
     continue_from_hopf, hopf_points,
 };
 pub use error::ContinuationError;
-pub use family::{CaseFamily, Family, FirstOrderCycle, FirstOrderMethod, PolynomialCoefficient, PolynomialFamily};
+pub use family::{
+    CaseFamily, Family, FirstOrderCycle, FirstOrderMethod, PolynomialCoefficient, PolynomialFamily,
+    TabulatedAlphaFamily,
+};
 pub use parameter::{DERIVATIVE_KEYS, Parameter};
 pub use special::{
     CycleStart, Diagram, FirstOrderBranch, SpecialKind, SpecialPoint, branch_special_points, diagram,
-    first_order_branches,
+    diagram_piecewise, first_order_branches,
 };

@@ -295,6 +295,18 @@ pub fn diagram<F: Family + ?Sized>(
             Err(e) => failed.push(e.to_string()),
         }
     }
+    Ok(finish(family, range, branches, special, failed))
+}
+
+/// Attach the branches that returned to the trim to their Hopf points, add every branch's
+/// special points and the first-order branches.
+fn finish<F: Family + ?Sized>(
+    family: &F,
+    range: &ParameterRange,
+    branches: Vec<Branch>,
+    mut special: Vec<SpecialPoint>,
+    failed: Vec<String>,
+) -> Diagram {
     // A branch that returned to the trim ends at a Hopf point: attach it.
     for (i, b) in branches.iter().enumerate() {
         if let BranchEnd::ReturnedToTrim { parameter } = b.end
@@ -309,11 +321,115 @@ pub fn diagram<F: Family + ?Sized>(
     for (i, b) in branches.iter().enumerate() {
         special.extend(branch_special_points(b, i));
     }
-    Ok(Diagram {
+    Diagram {
         parameter_name: family.parameter_name(),
         branches,
         special_points: special,
         first_order: first_order_branches(family, range, DIAGRAM_SAMPLES),
         failed_starts: failed,
-    })
+    }
+}
+
+/// [`diagram`] for a family that is smooth only between `breaks` (the nodes of a table
+/// interpolated linearly in the parameter, where the branch has a kink that the predictor's
+/// tangent test rightly refuses): each piece between neighbouring breaks is continued on its
+/// own, and a branch that reaches an interior break is restarted there, by shooting from its
+/// last orbit, in the next piece, and joined to its continuation. Hopf points, starts and the
+/// first-order branches are those of the whole range.
+pub fn diagram_piecewise<F: Family + ?Sized>(
+    family: &F,
+    range: &ParameterRange,
+    starts: &[CycleStart],
+    opts: &ContinuationOptions,
+    breaks: &[f64],
+) -> Result<Diagram, ContinuationError> {
+    let mut bounds = vec![range.lo];
+    bounds.extend(breaks.iter().copied().filter(|&b| b > range.lo && b < range.hi));
+    bounds.push(range.hi);
+    bounds.sort_by(f64::total_cmp);
+    bounds.dedup();
+    if bounds.len() <= 2 {
+        return diagram(family, range, starts, opts);
+    }
+    let pieces = bounds.len() - 1;
+    let piece = |k: usize| ParameterRange::new(bounds[k], bounds[k + 1]);
+    let piece_of = |lambda: f64| (0..pieces).find(|&k| lambda <= bounds[k + 1]).unwrap_or(pieces - 1);
+    // Carry a branch across the interior breaks it reaches, piece by piece.
+    let carry = |mut b: Branch, mut k: usize| -> Branch {
+        loop {
+            let BranchEnd::ParameterBound { parameter } = b.end else {
+                return b;
+            };
+            let (next, forward) = if k + 1 < pieces && parameter >= bounds[k + 1] {
+                (k + 1, true)
+            } else if k > 0 && parameter <= bounds[k] {
+                (k - 1, false)
+            } else {
+                return b;
+            };
+            let at = if forward { bounds[k + 1] } else { bounds[k] };
+            let guess = b.points.last().map_or(0.0, |p| p.amplitude);
+            let restarted = piece(next).and_then(|r| continue_from_cycle(family, at, guess, &r, opts));
+            match restarted {
+                Ok([fwd, bwd]) => {
+                    let c = if forward { fwd } else { bwd };
+                    // the restart's first point is the orbit at the break itself (the piece before
+                    // stops within a step of it)
+                    b.points.extend(c.points);
+                    b.parameter_slope.extend(c.parameter_slope);
+                    b.end = c.end;
+                    k = next;
+                }
+                Err(e) => {
+                    b.end = BranchEnd::NoConvergence {
+                        parameter: at,
+                        detail: format!("restart across the table node at {at}: {e}"),
+                    };
+                    return b;
+                }
+            }
+        }
+    };
+    let mut branches = Vec::new();
+    let mut special = Vec::new();
+    let mut failed = Vec::new();
+    for h in hopf_points(family, range, DIAGRAM_SAMPLES)? {
+        special.push(SpecialPoint {
+            kind: SpecialKind::Hopf,
+            parameter: h,
+            amplitude: 0.0,
+            branch: None,
+        });
+        let k = piece_of(h);
+        match piece(k).and_then(|r| continue_from_hopf(family, h, &r, opts)) {
+            Ok(b) => {
+                if let Some(sp) = special.last_mut() {
+                    sp.branch = Some(branches.len());
+                }
+                branches.push(carry(b, k));
+            }
+            Err(e) => failed.push(e.to_string()),
+        }
+    }
+    for s in starts {
+        let shot = match family.shoot(s.parameter, s.amplitude_guess) {
+            Ok(o) => o,
+            Err(e) => {
+                failed.push(format!("start at {} = {}: {e}", family.parameter_name(), s.parameter));
+                continue;
+            }
+        };
+        if branches
+            .iter()
+            .any(|b| on_branch(b, s.parameter, shot.amplitude_first_harmonic))
+        {
+            continue;
+        }
+        let k = piece_of(s.parameter);
+        match piece(k).and_then(|r| continue_from_cycle(family, s.parameter, s.amplitude_guess, &r, opts)) {
+            Ok(pair) => branches.extend(pair.into_iter().map(|b| carry(b, k))),
+            Err(e) => failed.push(e.to_string()),
+        }
+    }
+    Ok(finish(family, range, branches, special, failed))
 }
