@@ -112,6 +112,9 @@ struct LagRow {
 #[derive(Debug, Default, Serialize, Deserialize)]
 struct Stored {
     entries: Vec<Identified>,
+    /// The free-to-roll confirmations of `[sweep] free_roll = true`, keyed on their own.
+    #[serde(default)]
+    free_roll: Vec<StoredFreeRoll>,
 }
 
 /// FNV-1a, 64 bit: a stable hash of the case text and the design (std's hasher is not stable
@@ -635,11 +638,11 @@ fn table_case(raw: &IdentifySource, rows: &[Row], case: &Path) -> Result<String,
 /// roll on the case's rig. `amplitude_deg` and `period_s` are given only for a settled limit
 /// cycle; for a run that grew, decayed or did not settle, the last measured cycle is reported
 /// under its own name, never as the answer.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 struct FreeRollRow {
     alpha_deg: f64,
     /// "limit_cycle", "decays", "diverges" (passed 90°), "unsettled" (budget spent) or "error".
-    status: &'static str,
+    status: String,
     amplitude_deg: Option<f64>,
     period_s: Option<f64>,
     /// The last measured cycle when it is not a settled limit cycle.
@@ -653,10 +656,38 @@ struct FreeRollRow {
     reason: Option<String>,
 }
 
-fn free_roll_one(case: &Path, text: &str, alpha_deg: f64) -> FreeRollRow {
+/// One cached free roll: its key (the built lattice and wake options, the motion with the rig's
+/// inertia, release angle and budget, and the program version) and its row. A run that stopped
+/// on a wake blow-up is cached too (it is deterministic); a case that did not parse is not.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct StoredFreeRoll {
+    key: String,
+    row: FreeRollRow,
+}
+
+fn free_roll_key(setup: &crate::unsteady_cmd::Setup) -> String {
+    let l = &setup.lattice;
+    let text = format!(
+        "{:?}|{:?}|{:?}|{:?}|free-roll|v{}",
+        l.lattice(),
+        l.options(),
+        l.alpha(),
+        setup.motion,
+        env!("CARGO_PKG_VERSION")
+    );
+    fnv(&[text.as_bytes()])
+}
+
+/// The free roll at one α, from `cache` when its key is there; the fresh entry otherwise.
+fn free_roll_one(
+    case: &Path,
+    text: &str,
+    alpha_deg: f64,
+    cache: &[StoredFreeRoll],
+) -> (FreeRollRow, Option<StoredFreeRoll>) {
     let mut row = FreeRollRow {
         alpha_deg,
-        status: "error",
+        status: "error".into(),
         amplitude_deg: None,
         period_s: None,
         last_cycle_amplitude_deg: None,
@@ -669,12 +700,16 @@ fn free_roll_one(case: &Path, text: &str, alpha_deg: f64) -> FreeRollRow {
         Ok(s) => s,
         Err(e) => {
             row.reason = Some(e);
-            return row;
+            return (row, None);
         }
     };
+    let key = free_roll_key(&setup);
+    if let Some(hit) = cache.iter().find(|c| c.key == key) {
+        return (hit.row.clone(), None);
+    }
     match setup.lattice.run(&setup.motion, 0.0, None) {
         Ok(out) => {
-            row.status = crate::unsteady_cmd::status_name(out.status);
+            row.status = crate::unsteady_cmd::status_name(out.status).into();
             row.time = out.history.time.last().copied().unwrap_or(0.0);
             if let Some(c) = out.cycle {
                 let per = setup.time_unit_s.map(|u| c.period * u);
@@ -690,7 +725,7 @@ fn free_roll_one(case: &Path, text: &str, alpha_deg: f64) -> FreeRollRow {
         }
         Err(e) => row.reason = Some(format!("free roll at alpha {alpha_deg} deg: {e}")),
     }
-    row
+    (row.clone(), Some(StoredFreeRoll { key, row }))
 }
 
 /// `wingrock sweep` of a case with `[model] aero = "unsteady"`: per α the identification (from
@@ -745,11 +780,30 @@ pub(crate) fn unsteady_sweep(
         }
         return Ok(report);
     }
-    let free: Vec<FreeRollRow> = us
+    // the free rolls, from the cache beside the identification where their keys are there
+    let cache_path = out.map(|d| d.join("identified.json"));
+    let mut stored: Stored = cache_path
+        .as_ref()
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or_default();
+    let runs: Vec<(FreeRollRow, Option<StoredFreeRoll>)> = us
         .alphas_deg
         .par_iter()
-        .map(|&a| free_roll_one(path, text, a))
+        .map(|&a| free_roll_one(path, text, a, &stored.free_roll))
         .collect();
+    let fresh: Vec<StoredFreeRoll> = runs.iter().filter_map(|(_, f)| f.clone()).collect();
+    let free: Vec<FreeRollRow> = runs.into_iter().map(|(r, _)| r).collect();
+    if let Some(p) = &cache_path {
+        if fresh.is_empty() {
+            eprintln!("note: {} free rolls read from the cache {}", free.len(), p.display());
+        } else {
+            stored.free_roll.retain(|e| fresh.iter().all(|f| f.key != e.key));
+            stored.free_roll.extend(fresh);
+            let js = serde_json::to_string_pretty(&stored).map_err(|e| format!("json: {e}"))?;
+            std::fs::write(p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+        }
+    }
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
     // --json prints the point array; results.json holds it under "points"
     let attach = |v: &mut serde_json::Value| -> Result<(), String> {

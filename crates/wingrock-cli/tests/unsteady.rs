@@ -265,11 +265,10 @@ fn unsteady_sweep_identifies_predicts_and_confirms_by_free_roll() {
     }
     let second = run(&args);
     assert!(second.status.success());
-    assert!(
-        String::from_utf8_lossy(&second.stderr).contains("2 of 2 angles read from the cache"),
-        "{}",
-        String::from_utf8_lossy(&second.stderr)
-    );
+    let err = String::from_utf8_lossy(&second.stderr);
+    // the identification and the free rolls both come back from the cache, bit for bit
+    assert!(err.contains("2 of 2 angles read from the cache"), "{err}");
+    assert!(err.contains("2 free rolls read from the cache"), "{err}");
     assert_eq!(first.stdout, second.stdout);
 }
 
