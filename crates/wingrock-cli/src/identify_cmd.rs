@@ -780,30 +780,7 @@ pub(crate) fn unsteady_sweep(
         }
         return Ok(report);
     }
-    // the free rolls, from the cache beside the identification where their keys are there
-    let cache_path = out.map(|d| d.join("identified.json"));
-    let mut stored: Stored = cache_path
-        .as_ref()
-        .and_then(|p| std::fs::read_to_string(p).ok())
-        .and_then(|s| serde_json::from_str(&s).ok())
-        .unwrap_or_default();
-    let runs: Vec<(FreeRollRow, Option<StoredFreeRoll>)> = us
-        .alphas_deg
-        .par_iter()
-        .map(|&a| free_roll_one(path, text, a, &stored.free_roll))
-        .collect();
-    let fresh: Vec<StoredFreeRoll> = runs.iter().filter_map(|(_, f)| f.clone()).collect();
-    let free: Vec<FreeRollRow> = runs.into_iter().map(|(r, _)| r).collect();
-    if let Some(p) = &cache_path {
-        if fresh.is_empty() {
-            eprintln!("note: {} free rolls read from the cache {}", free.len(), p.display());
-        } else {
-            stored.free_roll.retain(|e| fresh.iter().all(|f| f.key != e.key));
-            stored.free_roll.extend(fresh);
-            let js = serde_json::to_string_pretty(&stored).map_err(|e| format!("json: {e}"))?;
-            std::fs::write(p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
-        }
-    }
+    let free = free_rolls(path, text, &us.alphas_deg, out)?;
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
     // --json prints the point array; results.json holds it under "points"
     let attach = |v: &mut serde_json::Value| -> Result<(), String> {
@@ -837,6 +814,178 @@ pub(crate) fn unsteady_sweep(
         report.text.push_str(&free_roll_table(&free));
     }
     Ok(report)
+}
+
+/// The free rolls at `alphas` (parallel), from the cache in `out/identified.json` where their
+/// keys are there; the fresh ones are added to it.
+fn free_rolls(path: &Path, text: &str, alphas: &[f64], out: Option<&Path>) -> Result<Vec<FreeRollRow>, String> {
+    let cache_path = out.map(|d| d.join("identified.json"));
+    let mut stored: Stored = cache_path
+        .as_ref()
+        .and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or_default();
+    let runs: Vec<(FreeRollRow, Option<StoredFreeRoll>)> = alphas
+        .par_iter()
+        .map(|&a| free_roll_one(path, text, a, &stored.free_roll))
+        .collect();
+    let fresh: Vec<StoredFreeRoll> = runs.iter().filter_map(|(_, f)| f.clone()).collect();
+    let free: Vec<FreeRollRow> = runs.into_iter().map(|(r, _)| r).collect();
+    if let Some(p) = &cache_path {
+        if fresh.is_empty() {
+            eprintln!("note: {} free rolls read from the cache {}", free.len(), p.display());
+        } else {
+            stored.free_roll.retain(|e| fresh.iter().all(|f| f.key != e.key));
+            stored.free_roll.extend(fresh);
+            write_stored(p, &stored)?;
+        }
+    }
+    Ok(free)
+}
+
+fn write_stored(p: &Path, stored: &Stored) -> Result<(), String> {
+    if let Some(dir) = p.parent() {
+        std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
+    }
+    let js = serde_json::to_string_pretty(stored).map_err(|e| format!("json: {e}"))?;
+    std::fs::write(p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))
+}
+
+/// The marker of one share of a sharded unsteady sweep: the case it ran (text and path), beside
+/// the share's `identified.json`.
+#[derive(Debug, Serialize, Deserialize)]
+pub(crate) struct UnsteadyShardFile {
+    format: String,
+    case_path: String,
+    case_text: String,
+}
+
+const UNSTEADY_SHARD_FORMAT: &str = "wingrock unsteady sweep shard 1";
+
+/// `wingrock sweep CASE --shard K/N --out DIR` for `[model] aero = "unsteady"`: the
+/// identification (and, with `free_roll`, the free rolls) of this share's angles (every N-th α
+/// from the K-th, the partition of `wingrock_sweep::Shard`) into the cache
+/// `DIR/shard-K-of-N/identified.json`, and `DIR/shard-K-of-N.unsteady.json`, the case. `wingrock merge` joins the caches and runs the
+/// sweep from them. An angle whose identification failed is not cached: the merge retries it.
+pub(crate) fn unsteady_shard(
+    path: &Path,
+    text: &str,
+    us: &wingrock_case::UnsteadySweep,
+    shard: wingrock_sweep::Shard,
+    out: &Path,
+) -> Result<crate::output::Report, String> {
+    crate::sweep_cmd::check_out_dir(out)?;
+    // each share caches in its own subdirectory, so that the shares of a job array can share
+    // one --out directory without writing the same file
+    let stem = format!("shard-{}-of-{}", shard.index(), shard.count());
+    let cache_dir = out.join(&stem);
+    std::fs::create_dir_all(&cache_dir).map_err(|e| format!("cannot create {}: {e}", cache_dir.display()))?;
+    let owned: Vec<f64> = us
+        .alphas_deg
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| shard.owns(*i))
+        .map(|(_, &a)| a)
+        .collect();
+    let mut failed = Vec::new();
+    if !owned.is_empty() {
+        let (_, f) = identified_rows(path, text, &owned, DEFAULT_K0, Some(&cache_dir))?;
+        failed = f;
+        if us.free_roll {
+            free_rolls(path, text, &owned, Some(&cache_dir))?;
+        }
+    }
+    let file = UnsteadyShardFile {
+        format: UNSTEADY_SHARD_FORMAT.into(),
+        case_path: std::path::absolute(path)
+            .unwrap_or_else(|_| path.to_path_buf())
+            .display()
+            .to_string(),
+        case_text: text.to_string(),
+    };
+    let p = out.join(format!("{stem}.unsteady.json"));
+    let js = serde_json::to_string_pretty(&file).map_err(|e| format!("json: {e}"))?;
+    std::fs::write(&p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+    let mut report = crate::output::Report {
+        text: format!(
+            "shard {}/{}: {} of {} angles into {} ({} failed; `wingrock merge` joins the shares)\n",
+            shard.index(),
+            shard.count(),
+            owned.len(),
+            us.alphas_deg.len(),
+            out.display(),
+            failed.len()
+        ),
+        ..Default::default()
+    };
+    report.points = owned.len();
+    report.failed = failed.len();
+    Ok(report)
+}
+
+/// `wingrock merge DIR... --out DIR` of unsteady shares: every share's cache joined into
+/// `OUT/identified.json`, then the unsteady sweep of the case, which reads every angle (and free
+/// roll) from it: the outputs of the single run.
+pub(crate) fn unsteady_merge(
+    files: &[std::path::PathBuf],
+    out: Option<&Path>,
+    json: bool,
+    csv_out: bool,
+) -> Result<crate::output::Report, String> {
+    let out =
+        out.ok_or("expected --out DIR to merge the shares of an unsteady sweep (the joined cache is written there)")?;
+    let mut shards = Vec::new();
+    for f in files {
+        let s = std::fs::read_to_string(f).map_err(|e| format!("cannot read {}: {e}", f.display()))?;
+        let sf: UnsteadyShardFile =
+            serde_json::from_str(&s).map_err(|e| format!("{}: not an unsteady shard file: {e}", f.display()))?;
+        if sf.format != UNSTEADY_SHARD_FORMAT {
+            return Err(format!(
+                "{}: format \"{}\": expected \"{UNSTEADY_SHARD_FORMAT}\"",
+                f.display(),
+                sf.format
+            ));
+        }
+        shards.push(sf);
+    }
+    if let Some(k) = shards.iter().position(|s| s.case_text != shards[0].case_text) {
+        return Err(format!(
+            "{} and {} come from different case files: expected the shards of one sweep",
+            files[0].display(),
+            files[k].display()
+        ));
+    }
+    crate::sweep_cmd::check_out_dir(out)?;
+    let mut joined = Stored::default();
+    for f in files {
+        let stem = f
+            .file_name()
+            .and_then(|n| n.to_str())
+            .and_then(|n| n.strip_suffix(".unsteady.json"))
+            .unwrap_or_default();
+        let cache = f.with_file_name(stem).join("identified.json");
+        let Ok(s) = std::fs::read_to_string(&cache) else {
+            continue;
+        };
+        let st: Stored = serde_json::from_str(&s).map_err(|e| format!("{}: {e}", cache.display()))?;
+        for e in st.entries {
+            if joined.entries.iter().all(|j| j.key != e.key) {
+                joined.entries.push(e);
+            }
+        }
+        for e in st.free_roll {
+            if joined.free_roll.iter().all(|j| j.key != e.key) {
+                joined.free_roll.push(e);
+            }
+        }
+    }
+    write_stored(&out.join("identified.json"), &joined)?;
+    let path = std::path::PathBuf::from(&shards[0].case_path);
+    let text = &shards[0].case_text;
+    let us = wingrock_case::UnsteadySweep::detect(text)
+        .map_err(|e| format!("{}: {e}", path.display()))?
+        .ok_or_else(|| format!("{}: not an unsteady sweep case", path.display()))?;
+    unsteady_sweep(&path, text, &us, Some(out), json, csv_out)
 }
 
 fn free_roll_table(free: &[FreeRollRow]) -> String {

@@ -49,6 +49,11 @@ fn shard_name(s: Shard) -> String {
 pub fn sweep_shard(path: &Path, shard: &str, out: &Path) -> Result<Report, String> {
     let shard = parse_shard(shard)?;
     let source = crate::case::CaseSource::read(path)?;
+    if let Some(us) =
+        wingrock_case::UnsteadySweep::detect(&source.text).map_err(|e| format!("{}: {e}", path.display()))?
+    {
+        return crate::identify_cmd::unsteady_shard(path, &source.text, &us, shard, out);
+    }
     let case = crate::case::load(&source, SweepCase::parse, |c| &c.notes)?;
     let text = source.text;
     check_out_dir(out)?;
@@ -109,9 +114,9 @@ pub fn merge_dirs(dirs: &[PathBuf], out: Option<&Path>, json: bool, csv_out: boo
         let mut here: Vec<PathBuf> = entries
             .filter_map(|e| e.ok().map(|e| e.path()))
             .filter(|p| {
-                p.file_name()
-                    .and_then(|n| n.to_str())
-                    .is_some_and(|n| n.starts_with("shard-") && n.ends_with(".msgpack"))
+                p.file_name().and_then(|n| n.to_str()).is_some_and(|n| {
+                    n.starts_with("shard-") && (n.ends_with(".msgpack") || n.ends_with(".unsteady.json"))
+                })
             })
             .collect();
         if here.is_empty() {
@@ -122,6 +127,13 @@ pub fn merge_dirs(dirs: &[PathBuf], out: Option<&Path>, json: bool, csv_out: boo
         }
         here.sort();
         files.extend(here);
+    }
+    let unsteady = |p: &PathBuf| p.to_string_lossy().ends_with(".unsteady.json");
+    if files.iter().any(unsteady) {
+        if !files.iter().all(unsteady) {
+            return Err("the directories mix shares of an unsteady sweep with shares of another sweep: expected the shards of one sweep".into());
+        }
+        return crate::identify_cmd::unsteady_merge(&files, out, json, csv_out);
     }
     if let Some(dir) = out {
         check_out_dir(dir)?;

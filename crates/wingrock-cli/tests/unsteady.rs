@@ -272,6 +272,66 @@ fn unsteady_sweep_identifies_predicts_and_confirms_by_free_roll() {
     assert_eq!(first.stdout, second.stdout);
 }
 
+/// A sharded unsteady sweep: two shares (`--shard 1/2`, `2/2`) each identify and free-roll
+/// their own angles into their own directory, and `wingrock merge` joins the caches and gives
+/// the single run's `--json`, bit for bit, computing nothing (both stages come from the cache).
+#[test]
+fn a_sharded_unsteady_sweep_merges_to_the_single_run() {
+    let text = SMALL.replace("alpha_deg = 20.0", "alpha_deg = [20.0, 25.0, 30.0]")
+        + "max_time = 40.0\n[model]\naero = \"unsteady\"\n[sweep]\nfree_roll = true\n";
+    let path = temp_case("unsteady_shard_small", &text);
+    let single = path.with_extension("single");
+    let dirs = [1, 2].map(|k| path.with_extension(format!("share{k}")));
+    let merged = path.with_extension("merged");
+    for d in dirs.iter().chain([&single, &merged]) {
+        let _ = std::fs::remove_dir_all(d);
+    }
+    let one = run(&[
+        "sweep",
+        path.to_str().unwrap(),
+        "--out",
+        single.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(one.status.success(), "{}", String::from_utf8_lossy(&one.stderr));
+    for (k, d) in dirs.iter().enumerate() {
+        let share = format!("{}/2", k + 1);
+        let o = run(&[
+            "sweep",
+            path.to_str().unwrap(),
+            "--shard",
+            &share,
+            "--out",
+            d.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(d.join(format!("shard-{}-of-2.unsteady.json", k + 1)).exists());
+    }
+    // the partition: every second angle from the first (1/2 holds 20 and 30, 2/2 holds 25)
+    let first: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dirs[0].join("shard-1-of-2").join("identified.json")).unwrap())
+            .unwrap();
+    assert_eq!(first["entries"].as_array().unwrap().len(), 2);
+    assert_eq!(first["free_roll"].as_array().unwrap().len(), 2);
+    let m = run(&[
+        "merge",
+        dirs[0].to_str().unwrap(),
+        dirs[1].to_str().unwrap(),
+        "--out",
+        merged.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(m.status.success(), "{}", String::from_utf8_lossy(&m.stderr));
+    let err = String::from_utf8_lossy(&m.stderr);
+    assert!(err.contains("3 of 3 angles read from the cache"), "{err}");
+    assert!(err.contains("3 free rolls read from the cache"), "{err}");
+    assert_eq!(one.stdout, m.stdout);
+    // an unsteady merge needs --out: the joined cache is written there
+    let o = run(&["merge", dirs[0].to_str().unwrap(), dirs[1].to_str().unwrap()]);
+    assert!(!o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--out"));
+}
+
 /// The unsteady sweep's keys are errors where they cannot be honoured.
 #[test]
 fn unsteady_sweep_keys_are_checked() {
