@@ -668,7 +668,7 @@ struct StoredFreeRoll {
 fn free_roll_key(setup: &crate::unsteady_cmd::Setup) -> String {
     let l = &setup.lattice;
     let text = format!(
-        "{:?}|{:?}|{:?}|{:?}|free-roll|v{}",
+        "{:?}|{:?}|{:?}|{:?}|free-roll|verdict=trend1|v{}",
         l.lattice(),
         l.options(),
         l.alpha(),

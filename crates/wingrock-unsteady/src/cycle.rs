@@ -9,8 +9,13 @@
 //! $10^{-4}$ relative). Cycle $k$ has amplitude $A_k = (\phi_{max,k}-\phi_{min,k})/2$ from its
 //! latest maximum and minimum, and period $P_k$ between successive maxima. The motion has settled
 //! when amplitude and period change by less than `settle_tolerance` per cycle for `settle_cycles`
-//! cycles in a row; a settled amplitude below `decay_floor`, or any amplitude below it after at
-//! least two cycles, is a decay; $|\phi| > 90°$ is a divergence.
+//! cycles in a row **and** the amplitudes show no trend that would carry them further: when the
+//! last three changes $d_k = A_k - A_{k-1}$ all have one sign, their ratio $r = d_n/d_{n-1}$ must be
+//! below 1 (contracting) and the geometric (Aitken) remainder $|d_n r/(1-r)|$ below
+//! `settle_tolerance` $A_n$. A slow, steady growth (0.3 % per cycle is below the default 0.5 %
+//! tolerance, and is what the 80° delta does near onset) is therefore not a cycle. A settled
+//! amplitude below `decay_floor`, or any amplitude below it after at least two cycles, is a decay;
+//! $|\phi| > 90°$ is a divergence.
 
 use serde::Serialize;
 
@@ -139,11 +144,28 @@ impl CycleTracker {
             } else {
                 self.settled_run = 0;
             }
-            if self.settled_run >= self.needed {
+            if self.settled_run >= self.needed && !self.still_trending() {
                 return Verdict::Settled;
             }
         }
         Verdict::Running
+    }
+
+    /// Whether the last amplitudes move one way without contracting towards a limit within the
+    /// tolerance (module docs): no evidence of a settled cycle yet.
+    fn still_trending(&self) -> bool {
+        let a = &self.amplitudes;
+        let n = a.len();
+        if n < 4 {
+            return false;
+        }
+        let d: [f64; 3] = [a[n - 3] - a[n - 4], a[n - 2] - a[n - 3], a[n - 1] - a[n - 2]];
+        let one_sign = d.iter().all(|&x| x > 0.0) || d.iter().all(|&x| x < 0.0);
+        if !one_sign {
+            return false;
+        }
+        let r = d[2] / d[1];
+        r >= 1.0 || (d[2] * r / (1.0 - r)).abs() > self.tolerance * a[n - 1].abs()
     }
 
     pub(crate) fn measurement(&self) -> Option<CycleMeasurement> {
@@ -208,6 +230,23 @@ mod tests {
             "amplitude {}",
             m.amplitude.to_degrees()
         );
+    }
+
+    /// A swing growing by 0.3 % per cycle (below the 0.5 % tolerance per cycle, the growth the
+    /// 80° delta's damping gives near onset) is not settled; one approaching 20° by a change that
+    /// halves every cycle is, once the remainder is inside the tolerance.
+    #[test]
+    fn a_slow_steady_growth_is_not_a_cycle() {
+        let w = 2.0 * std::f64::consts::PI / 40.0;
+        let grow = |t: f64| 5f64.to_radians() * (0.003f64.ln_1p() * t / 40.0).exp() * (w * t).cos();
+        let (v, tr) = track(grow, 0.0625, 40.0 * 40.0);
+        assert_eq!(v, Verdict::Running, "{:?}", tr.measurement());
+        let m = tr.measurement().unwrap();
+        assert!((m.amplitude_change - 0.003).abs() < 5e-4, "{m:?}");
+        // A_k = 20° (1 - 0.2 · 2^-k): contracting, r = 1/2
+        let settle = |t: f64| 20f64.to_radians() * (1.0 - 0.2 * (-(2f64.ln()) * t / 40.0).exp()) * (w * t).cos();
+        let (v, tr) = track(settle, 0.0625, 40.0 * 40.0);
+        assert_eq!(v, Verdict::Settled, "{:?}", tr.measurement());
     }
 
     /// A release at 5° that only jitters by ±0.3° about it never completes a cycle.
