@@ -374,16 +374,43 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
     let many = r.configurations.len() > 1 || r.flights.len() > 1;
     let o = &case.spec.options.outer;
     let reading = reading_name(o.reading);
-    let mut out = format!(
-        "{}  ({}-DOF outer iteration, {} reading, aerodynamics: {})\n",
-        case.name,
-        dof_number(case),
-        reading,
-        r.configurations[0].aero
-    );
+    let method = format!("{}-DOF outer iteration, {} reading", dof_number(case), reading);
+    let aero = format!("aerodynamics: {}", r.configurations[0].aero);
+    // the title on one line when it fits a terminal, else the name, method and aerodynamics on
+    // lines of their own
+    let one = format!("{}  ({method}, {aero})", case.name);
+    let mut out = if one.chars().count() <= 80 {
+        one + "\n"
+    } else {
+        format!("{}\n{method}\n{aero}\n", case.name)
+    };
+    // Several series: the rows name them by short labels (c1, c2, ...; f1, f2, ...), listed once
+    // here, so that a row stays within a terminal whatever the names.
+    let conf_label = |i: usize| format!("c{}", i + 1);
+    let flight_label = |i: usize| format!("f{}", i + 1);
+    if many {
+        for (i, c) in r.configurations.iter().enumerate() {
+            out.push_str(&format!("  {} = {}\n", conf_label(i), c.name));
+        }
+        for (i, f) in r.flights.iter().enumerate() {
+            out.push_str(&format!("  {} = {}\n", flight_label(i), f.name));
+        }
+    }
+    let conf_of = |name: &str| {
+        r.configurations
+            .iter()
+            .position(|c| c.name == name)
+            .map_or_else(|| name.to_string(), conf_label)
+    };
+    let flight_of = |name: &str| {
+        r.flights
+            .iter()
+            .position(|f| f.name == name)
+            .map_or_else(|| name.to_string(), flight_label)
+    };
     let mut header = vec!["alpha deg"];
     if many {
-        header.splice(0..0, ["configuration", "flight"]);
+        header.splice(0..0, ["conf", "flight"]);
     }
     header.extend(["A deg", "P s", "stable", "iter", "note"]);
     let mut notes = Vec::new();
@@ -393,8 +420,8 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
             let p = &rec.predict;
             let mut row = Vec::new();
             if many {
-                row.push(rec.configuration.clone());
-                row.push(rec.flight.clone());
+                row.push(conf_of(&rec.configuration));
+                row.push(flight_of(&rec.flight));
             }
             row.push(format!("{:.2}", p.alpha_deg));
             row.push(fmt_opt(p.amplitude_deg, 3));
@@ -407,8 +434,8 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
             let note = match (&p.reason, p.stable) {
                 (Some(reason), _) if p.status == "error" => format!("error: {reason}"),
                 (Some(reason), _) => reason.clone(),
-                (None, Some(true)) => "stable limit cycle (wing rock)".into(),
-                (None, _) => "unstable cycle (a threshold)".into(),
+                (None, Some(true)) => "stable cycle: wing rock".into(),
+                (None, _) => "unstable cycle: threshold".into(),
             };
             row.push(footnote(&mut notes, note));
             row
@@ -436,8 +463,8 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
                 _ => "none".into(),
             };
             vec![
-                rec.configuration,
-                rec.flight,
+                conf_of(&rec.configuration),
+                flight_of(&rec.flight),
                 onset,
                 fmt_opt(rec.max_amplitude_deg, 3),
                 fmt_opt(rec.max_amplitude_alpha_deg, 2),
@@ -449,7 +476,7 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
         })
         .collect();
     let header = [
-        "configuration",
+        "conf",
         "flight",
         "onset alpha deg",
         "max A deg",
@@ -466,7 +493,31 @@ fn summary(case: &SweepCase, r: &SweepResult, records: &[SweepRecord]) -> String
                 out.push_str(&format!("  {h:<20} {v}\n"));
             }
         }
-        _ => out.push_str(&table(&header, &rows)),
+        // Several: a table within 80 columns, with short headings explained below it.
+        _ => {
+            let short = |v: &str| {
+                v.replace("supercritical", "super")
+                    .replace("subcritical", "sub")
+                    .replace(" to ", "-")
+            };
+            let rows: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|v| short(v)).collect()).collect();
+            out.push_str(&table(
+                &[
+                    "conf",
+                    "flight",
+                    "onset deg",
+                    "max A deg",
+                    "at deg",
+                    "P s",
+                    "rock deg",
+                    "cyc/no/unc",
+                ],
+                &rows,
+            ));
+            out.push_str(
+                "onset: Hopf alpha, super(critical) or sub(critical); max A at alpha (at deg)\nrock deg: alpha range of stable wing rock\ncyc/no/unc: points with a limit cycle, with none, not converged\n",
+            );
+        }
     }
     for s in &r.series {
         if s.counts.failed > 0 {

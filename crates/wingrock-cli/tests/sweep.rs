@@ -150,6 +150,20 @@ fn geometry_sweep_with_configurations_and_speeds() {
         assert!(num(&r["linear"], "Cl_p") < 0.0);
         assert_eq!(r["origin_stable"], true);
     }
+    // The text names the series by short labels listed once, so that every line but the
+    // footnotes (the reasons, "[n] ...") fits a terminal of 80 columns, the long names included.
+    let long = GEOMETRY_CASE.replace(
+        "name = \"76-deg delta\"",
+        "name = \"76-deg delta with a very long configuration name for the table\"",
+    );
+    let path = temp_case("sweep-geometry-text", &long);
+    let out = run(&["sweep", path.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("c2 = 76-deg delta with a very long"), "{text}");
+    for line in text.lines().filter(|l| !l.starts_with('[')) {
+        assert!(line.chars().count() <= 80, "{} columns: {line}", line.chars().count());
+    }
 }
 
 #[test]
