@@ -256,46 +256,7 @@ pub fn diagram<F: Family + ?Sized>(
     starts: &[CycleStart],
     opts: &ContinuationOptions,
 ) -> Result<Diagram, ContinuationError> {
-    let mut branches = Vec::new();
-    let mut special = Vec::new();
-    let mut failed = Vec::new();
-    for h in hopf_points(family, range, DIAGRAM_SAMPLES)? {
-        special.push(SpecialPoint {
-            kind: SpecialKind::Hopf,
-            parameter: h,
-            amplitude: 0.0,
-            branch: None,
-        });
-        match continue_from_hopf(family, h, range, opts) {
-            Ok(b) => {
-                if let Some(sp) = special.last_mut() {
-                    sp.branch = Some(branches.len());
-                }
-                branches.push(b);
-            }
-            Err(e) => failed.push(e.to_string()),
-        }
-    }
-    for s in starts {
-        let shot = match family.shoot(s.parameter, s.amplitude_guess) {
-            Ok(o) => o,
-            Err(e) => {
-                failed.push(format!("start at {} = {}: {e}", family.parameter_name(), s.parameter));
-                continue;
-            }
-        };
-        if branches
-            .iter()
-            .any(|b| on_branch(b, s.parameter, shot.amplitude_first_harmonic))
-        {
-            continue;
-        }
-        match continue_from_cycle(family, s.parameter, s.amplitude_guess, range, opts) {
-            Ok(pair) => branches.extend(pair),
-            Err(e) => failed.push(e.to_string()),
-        }
-    }
-    Ok(finish(family, range, branches, special, failed))
+    diagram_piecewise(family, range, starts, opts, &[])
 }
 
 /// Attach the branches that returned to the trim to their Hopf points, add every branch's
@@ -335,7 +296,7 @@ fn finish<F: Family + ?Sized>(
 /// tangent test rightly refuses): each piece between neighbouring breaks is continued on its
 /// own, and a branch that reaches an interior break is restarted there, by shooting from its
 /// last orbit, in the next piece, and joined to its continuation. Hopf points, starts and the
-/// first-order branches are those of the whole range.
+/// first-order branches are those of the whole range. Without breaks it is [`diagram`].
 pub fn diagram_piecewise<F: Family + ?Sized>(
     family: &F,
     range: &ParameterRange,
@@ -348,9 +309,6 @@ pub fn diagram_piecewise<F: Family + ?Sized>(
     bounds.push(range.hi);
     bounds.sort_by(f64::total_cmp);
     bounds.dedup();
-    if bounds.len() <= 2 {
-        return diagram(family, range, starts, opts);
-    }
     let pieces = bounds.len() - 1;
     let piece = |k: usize| ParameterRange::new(bounds[k], bounds[k + 1]);
     let piece_of = |lambda: f64| (0..pieces).find(|&k| lambda <= bounds[k + 1]).unwrap_or(pieces - 1);
