@@ -620,7 +620,7 @@ fn main() -> R<()> {
                             c.map_or("—".into(), |c| format!("{:.2}", c.period)),
                             c.map_or("—".into(), |c| format!("{:.3}", c.period / 50.0)),
                             c.map_or("—".into(), |c| c.cycles.to_string()),
-                            c.map_or("—".into(), |c| format!("{:+.2}", c.amplitude_change))
+                            c.map_or("—".into(), |c| format!("{:+.4}", c.amplitude_change))
                         );
                     }
                     Err(e) => {
