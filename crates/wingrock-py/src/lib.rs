@@ -467,6 +467,63 @@ fn unsteady(
     json_to_py(py, &text)
 }
 
+/// Whether a command's plain-text error is about its input: the CLI's input messages name the
+/// key with these words ("invalid alpha_deg = ...", "cannot read case file", "missing table",
+/// "unknown key"); the others (no angle identified) are no-result failures.
+fn looks_like_input(message: &str) -> bool {
+    ["invalid ", "cannot read", "missing ", "unknown "]
+        .iter()
+        .any(|w| message.contains(w))
+}
+
+/// The Eq. 2–3 derivatives, the polynomial and the lag candidates identified from forced-roll
+/// cycles of the unsteady lattice (`wingrock identify --json`): one dict per angle of attack.
+///
+/// `case` is a case file path (str or os.PathLike): the cache key and the case's relative paths
+/// are the file's. `alpha_deg` is a float or a list (default: the case's), `reduced_frequency`
+/// the design's k0 (default 0.025), `out` a directory for `identified.json` (the cache, read back
+/// on a rerun) and `identified.toml` (the derivative table for `sweep`).
+#[pyfunction]
+#[pyo3(signature = (case, *, alpha_deg = None, reduced_frequency = None, out = None))]
+fn identify(
+    py: Python<'_>,
+    case: &Bound<'_, PyAny>,
+    alpha_deg: Option<&Bound<'_, PyAny>>,
+    reduced_frequency: Option<f64>,
+    out: Option<PathBuf>,
+) -> PyResult<Py<PyAny>> {
+    let path: PathBuf = match case.cast::<PyString>() {
+        Ok(s) if Path::new(&*s.to_cow()?).is_file() => PathBuf::from(&*s.to_cow()?),
+        Ok(_) => {
+            return Err(case_error(
+                py,
+                None,
+                "case: expected the path of a case file for identify (its cache key and relative paths are the file's)"
+                    .into(),
+            ));
+        }
+        Err(_) => {
+            let fspath = py.import("os")?.call_method1("fspath", (case,)).map_err(|_| {
+                PyTypeError::new_err("case: expected a case file path (str or os.PathLike) for identify")
+            })?;
+            PathBuf::from(fspath.extract::<String>()?)
+        }
+    };
+    let alphas = floats(alpha_deg)?;
+    let result = py.detach(|| wingrock_cli::identify(&path, &alphas, reduced_frequency, out.as_deref(), true));
+    let text = result.map_err(|message| {
+        raise(
+            py,
+            Failure {
+                input: looks_like_input(&message),
+                message,
+                key: None,
+            },
+        )
+    })?;
+    json_to_py(py, &text)
+}
+
 /// JSON text as Python objects in the text's key order: objects are dicts, arrays of numbers
 /// with at least one non-integer (a Rust `f64` always prints with a `.` or exponent) are numpy
 /// `float64` arrays (`null` as NaN), other arrays lists.
@@ -598,6 +655,7 @@ fn _wingrock(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(aero, m)?)?;
     m.add_function(wrap_pyfunction!(sweep, m)?)?;
     m.add_function(wrap_pyfunction!(unsteady, m)?)?;
+    m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

@@ -152,3 +152,48 @@ def test_docstrings_and_stubs_are_installed():
     stubs = (package / "__init__.pyi").read_text()
     for name in ["def predict", "def sweep", "def unsteady", "class CaseError"]:
         assert name in stubs, name
+
+
+SMALL_IDENTIFY = """name = "small delta"
+[geometry]
+planform = "delta"
+sweep_deg = 80.0
+root_chord = 1.0
+moment_ref_x = 0.6
+[lattice]
+n_span = 2
+n_chord = 2
+[mass]
+Ixx = 2.7e-4
+[flight]
+speed = 50.0
+density = 0.002377
+alpha_deg = [20.0, 30.0]
+[unsteady]
+time_step = 0.25
+wake_length = 1.0
+"""
+
+
+def test_identify_is_the_cli_json_and_reads_its_cache(tmp_path):
+    path = tmp_path / "small_identify.toml"
+    path.write_text(SMALL_IDENTIFY)
+    out = tmp_path / "identified"
+    py = wingrock.identify(path, reduced_frequency=0.1, out=out)
+    js = cli_json("identify", path, "--reduced-frequency", "0.1")
+    same(py, js)
+    assert [r["alpha_deg"] for r in py] == [20.0, 30.0]
+    for r in py:
+        assert r["Cl_beta"] < 0.0, "a restoring roll stiffness"
+        assert set(r["lag_vortex"]) == {"fit", "amplitude_deg", "period_s", "stable", "note"}
+    assert (out / "identified.json").is_file() and (out / "identified.toml").is_file()
+    # the rerun reads the cache and answers the same, bit for bit
+    same(wingrock.identify(str(path), reduced_frequency=0.1, out=out), js)
+    # one angle by keyword; the cache serves it too
+    one = wingrock.identify(path, alpha_deg=30.0, reduced_frequency=0.1, out=out)
+    same(one, js[1:])
+    # identify needs the case file (its cache key and relative paths are the file's)
+    with pytest.raises(wingrock.CaseError, match="path of a case file"):
+        wingrock.identify(SMALL_IDENTIFY)
+    with pytest.raises(wingrock.CaseError, match="reduced-frequency|reduced_frequency"):
+        wingrock.identify(path, reduced_frequency=-1.0)

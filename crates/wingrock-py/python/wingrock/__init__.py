@@ -22,6 +22,7 @@ __all__ = [
     "aero",
     "sweep",
     "unsteady",
+    "identify",
     "columns",
     "WingrockError",
     "CaseError",
@@ -58,6 +59,7 @@ from ._wingrock import (  # noqa: E402  (the classes above must exist when it ra
     derivatives,
     predict,
     simulate,
+    identify,
     sweep,
     unsteady,
 )

@@ -85,6 +85,16 @@ def unsteady(
     """The unsteady vortex lattice: ``wingrock unsteady --json``, the time histories as
     ``float64`` arrays."""
 
+def identify(
+    case: Union[str, "os.PathLike[str]"],
+    *,
+    alpha_deg: Union[float, Sequence[float], None] = ...,
+    reduced_frequency: Optional[float] = ...,
+    out: Union[str, "os.PathLike[str]", None] = ...,
+) -> List[Record]:
+    """Eqs. 2-3, the polynomial and the lag candidates identified from forced-roll cycles of the
+    unsteady lattice: ``wingrock identify --json``, one dict per angle of attack."""
+
 def columns(records: Iterable[Record]) -> Dict[str, npt.NDArray[Any]]:
     """Per-point dicts as numpy columns, nested keys flattened with dots."""
 
