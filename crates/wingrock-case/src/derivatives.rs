@@ -115,7 +115,12 @@ fn from_values(v: [f64; 16]) -> Derivatives {
 
 /// Row `i` of a table as a derivative set (absent columns are 0).
 pub(crate) fn table_row(table: &DerivativeTable, i: usize) -> Derivatives {
-    let col = |v: &Option<Vec<f64>>| v.as_ref().map_or(0.0, |v| v[i]);
+    table_derivatives(table, |v| v[i])
+}
+
+/// A derivative set from each present column of a table through `value` (absent columns are 0).
+pub(crate) fn table_derivatives(table: &DerivativeTable, value: impl Fn(&[f64]) -> f64) -> Derivatives {
+    let col = |v: &Option<Vec<f64>>| v.as_deref().map_or(0.0, &value);
     let t = table;
     from_values([
         col(&t.cl0),

@@ -26,50 +26,15 @@ pub struct TableFamilySource {
     pub alpha_range: (f64, f64),
 }
 
-/// The derivatives of `table` at `alpha` (rad), linear between the tabulated angles (an absent
-/// column is zero); `None` outside the table.
+/// The derivatives of `table` at `alpha` (rad), linear between the tabulated angles exactly as
+/// the sweep's `PolynomialAero` reads them ([`DerivativeTable::value_at`]; an absent column is
+/// zero); `None` outside the table.
 pub fn derivatives_at(table: &DerivativeTable, alpha: f64) -> Option<Derivatives> {
-    let a = &table.alpha;
-    let (lo, hi) = (*a.first()?, *a.last()?);
-    if !(alpha >= lo && alpha <= hi) {
-        return None;
-    }
-    let i = a
-        .partition_point(|&x| x <= alpha)
-        .saturating_sub(1)
-        .min(a.len().saturating_sub(2));
-    let t = if a.len() < 2 {
-        0.0
-    } else {
-        (alpha - a[i]) / (a[i + 1] - a[i])
-    };
-    let col = |c: &Option<Vec<f64>>| {
-        c.as_ref().map_or(0.0, |v| {
-            if v.len() < 2 {
-                v[0]
-            } else {
-                v[i] + t * (v[i + 1] - v[i])
-            }
-        })
-    };
-    Some(Derivatives {
-        cl0: col(&table.cl0),
-        cl_beta: col(&table.cl_beta),
-        cl_p0: col(&table.cl_p0),
-        cl_pbeta: col(&table.cl_pbeta),
-        cl_pp: col(&table.cl_pp),
-        cl_r: col(&table.cl_r),
-        cn0: col(&table.cn0),
-        cn_beta: col(&table.cn_beta),
-        cn_p0: col(&table.cn_p0),
-        cn_pbeta: col(&table.cn_pbeta),
-        cn_pp: col(&table.cn_pp),
-        cn_r: col(&table.cn_r),
-        cy0: col(&table.cy0),
-        cy_beta: col(&table.cy_beta),
-        cy_p: col(&table.cy_p),
-        cy_r: col(&table.cy_r),
-    })
+    // the cell is checked once; every column is then inside the table
+    table.value_at(&table.alpha, alpha).ok()?;
+    Some(crate::derivatives::table_derivatives(table, |v| {
+        table.value_at(v, alpha).unwrap_or(f64::NAN)
+    }))
 }
 
 impl SweepCase {

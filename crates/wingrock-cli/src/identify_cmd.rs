@@ -177,11 +177,7 @@ fn identified_rows(
     let at = |e: String| format!("{}: {e}", case.display());
     check(alphas, k0).map_err(at)?;
     let cache_path = out_dir.map(|d| d.join("identified.json"));
-    let mut stored: Stored = cache_path
-        .as_ref()
-        .and_then(|p| std::fs::read_to_string(p).ok())
-        .and_then(|s| serde_json::from_str(&s).ok())
-        .unwrap_or_default();
+    let mut stored = read_stored(cache_path.as_deref());
     let results: Vec<Result<(Row, Option<Identified>), String>> = alphas
         .par_iter()
         .map(|&a| {
@@ -215,13 +211,11 @@ fn identified_rows(
         }
     }
     let cached = rows.len() - fresh.len();
-    if let (Some(dir), Some(p)) = (out_dir, cache_path) {
+    if let Some(p) = cache_path {
         if !fresh.is_empty() {
-            std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
             stored.entries.retain(|e| fresh.iter().all(|f| f.key != e.key));
             stored.entries.extend(fresh);
-            let js = serde_json::to_string_pretty(&stored).map_err(|e| format!("json: {e}"))?;
-            std::fs::write(&p, js + "\n").map_err(|e| format!("cannot write {}: {e}", p.display()))?;
+            write_stored(&p, &stored)?;
         }
         if cached > 0 {
             eprintln!(
@@ -231,8 +225,7 @@ fn identified_rows(
             );
         }
     }
-    if rows.is_empty() {
-        let (a, e) = &failed[0];
+    if let (true, Some((a, e))) = (rows.is_empty(), failed.first()) {
         return Err(at(format!(
             "no angle of attack could be identified; the first, {a} deg: {e}"
         )));
@@ -820,11 +813,7 @@ pub(crate) fn unsteady_sweep(
 /// keys are there; the fresh ones are added to it.
 fn free_rolls(path: &Path, text: &str, alphas: &[f64], out: Option<&Path>) -> Result<Vec<FreeRollRow>, String> {
     let cache_path = out.map(|d| d.join("identified.json"));
-    let mut stored: Stored = cache_path
-        .as_ref()
-        .and_then(|p| std::fs::read_to_string(p).ok())
-        .and_then(|s| serde_json::from_str(&s).ok())
-        .unwrap_or_default();
+    let mut stored = read_stored(cache_path.as_deref());
     let runs: Vec<(FreeRollRow, Option<StoredFreeRoll>)> = alphas
         .par_iter()
         .map(|&a| free_roll_one(path, text, a, &stored.free_roll))
@@ -843,6 +832,15 @@ fn free_rolls(path: &Path, text: &str, alphas: &[f64], out: Option<&Path>) -> Re
     Ok(free)
 }
 
+/// The cache at `p`; empty when there is none (or it does not parse: a cache from another
+/// program version is recomputed, never an error).
+fn read_stored(p: Option<&Path>) -> Stored {
+    p.and_then(|p| std::fs::read_to_string(p).ok())
+        .and_then(|s| serde_json::from_str(&s).ok())
+        .unwrap_or_default()
+}
+
+/// Write the cache to `p`, creating its directory.
 fn write_stored(p: &Path, stored: &Stored) -> Result<(), String> {
     if let Some(dir) = p.parent() {
         std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;

@@ -81,6 +81,17 @@ pub struct DerivativeTable {
     pub pitching_moment: Option<Vec<f64>>,
 }
 
+impl DerivativeTable {
+    /// A column's value at `alpha` (rad): linear between the tabulated angles, exactly as
+    /// [`PolynomialAero`] reads it (the same cell search and the same arithmetic); an α outside
+    /// the table is [`ModelError::OutOfTableRange`]. `column` holds one value per
+    /// [`DerivativeTable::alpha`].
+    pub fn value_at(&self, column: &[f64], alpha: f64) -> Result<f64, ModelError> {
+        let (i, t) = locate("alpha", &self.alpha, alpha)?;
+        Ok(lerp(column, i, t))
+    }
+}
+
 /// Column indices of [`PolynomialAero`]'s internal table.
 #[derive(Debug, Clone, Copy)]
 enum Col {

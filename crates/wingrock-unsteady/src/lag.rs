@@ -152,7 +152,7 @@ pub fn fit_lag(
         pts.iter().map(|p| p.1).sum::<f64>() / n,
     );
     let suu: f64 = pts.iter().map(|p| (p.0 - mu).powi(2)).sum();
-    if suu <= 1e-12 * mu * mu * n || suu == 0.0 {
+    if suu <= 1e-12 * mu * mu * n {
         return refuse(
             "lag design",
             suu,
