@@ -10,7 +10,9 @@ use serde::{Deserialize, Serialize};
 use std::fmt::Write as _;
 use std::path::Path;
 use wingrock_case::IdentifySource;
-use wingrock_unsteady::{CycleResponse, IdentifiedDerivatives, LagFit, LagSplit, Motion};
+use wingrock_unsteady::{
+    AverageConditionsCycle, CycleResponse, IdentifiedDerivatives, IterateEnd, IterateOptions, LagFit, LagSplit, Motion,
+};
 
 /// The forced-roll design at reference reduced frequency `k0`: three amplitudes at `k0` separate
 /// the amplitude terms, one at `2 k0` the rate term (docs/unsteady.md, identification). The
@@ -90,6 +92,10 @@ struct Row {
     /// vortex increment over the attached lattice, and on the whole moment.
     lag_vortex: LagRow,
     lag_total: LagRow,
+    /// `--at-iterate`: the paper's outer iteration with Eqs. 2-3 re-identified at each iterate's
+    /// own amplitude and frequency (`wingrock_unsteady::average_conditions`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    average_conditions: Option<IterateRow>,
     #[serde(skip)]
     reference_area: f64,
     #[serde(skip)]
@@ -115,6 +121,17 @@ struct Stored {
     /// The free-to-roll confirmations of `[sweep] free_roll = true`, keyed on their own.
     #[serde(default)]
     free_roll: Vec<StoredFreeRoll>,
+    /// The average-conditions iterations of `--at-iterate`, keyed on the identification's key,
+    /// the rig, the start and the iteration settings.
+    #[serde(default)]
+    average_conditions: Vec<StoredIterate>,
+}
+
+/// One cached average-conditions iteration.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct StoredIterate {
+    key: String,
+    result: AverageConditionsCycle,
 }
 
 /// FNV-1a, 64 bit: a stable hash of the case text and the design (std's hasher is not stable
@@ -256,13 +273,23 @@ pub fn identify(
     k_flag: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
+    at_iterate: Option<Option<f64>>,
 ) -> Result<String, String> {
     let text = crate::case::read_case_text(case)?;
     let at = |e: String| format!("{}: {e}", case.display());
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(DEFAULT_K0);
-    let (rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir)?;
+    let (mut rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir)?;
+    if let Some(start) = at_iterate {
+        let cap = 90.0 / (1.0 + iterate_options().spread);
+        if let Some(a) = start.filter(|a| !(a.is_finite() && *a > 0.0 && *a <= cap)) {
+            return Err(at(format!(
+                "invalid --at-iterate = {a}: expected a start amplitude in deg within (0, {cap}] (the design rolls to 1.2 times it)"
+            )));
+        }
+        iterate_rows(case, &text, &mut rows, k0, start, out_dir)?;
+    }
     if let Some(dir) = out_dir {
         let p = dir.join("identified.toml");
         let t = table_case(&raw, &rows, case)?;
@@ -286,8 +313,279 @@ pub fn identify(
         raw.name.as_deref().unwrap_or("unsteady case")
     );
     s.push_str(&rows_table(&rows));
+    if at_iterate.is_some() {
+        s.push_str(&iterate_table(&rows));
+    }
     s.push_str(&failed_text(&failed));
     Ok(s)
+}
+
+/// `--at-iterate` for one α: where the iteration started, what each iterate measured, and the
+/// cycle it converged on (null, with the reason in `end` and `note`, when it did not).
+#[derive(Debug, Clone, Serialize)]
+struct IterateRow {
+    /// `{reason, ...}` of `IterateEnd`, or `{reason: "error", message}` when a forced roll failed.
+    end: serde_json::Value,
+    start_amplitude_deg: Option<f64>,
+    iterates: Vec<IterateBrief>,
+    amplitude_deg: Option<f64>,
+    period_s: Option<f64>,
+    stable: Option<bool>,
+    /// The derivatives identified at the last iterate, with the damping fit's residual.
+    #[serde(rename = "Cl_beta")]
+    cl_beta: Option<f64>,
+    #[serde(rename = "Cl_p0")]
+    cl_p0: Option<f64>,
+    #[serde(rename = "Cl_pbeta")]
+    cl_pbeta: Option<f64>,
+    #[serde(rename = "Cl_pp")]
+    cl_pp: Option<f64>,
+    damping_residual: Option<f64>,
+    note: Option<String>,
+}
+
+/// One iterate: its forced roll and the centre cycle's equivalent derivatives.
+#[derive(Debug, Clone, Serialize)]
+struct IterateBrief {
+    amplitude_deg: f64,
+    reduced_frequency: f64,
+    /// In-phase (per rad of β) and quadrature (per unit p̄) parts of the centre cycle.
+    #[serde(rename = "Cl_beta_eq")]
+    cl_beta_eq: f64,
+    #[serde(rename = "Cl_p_eq")]
+    cl_p_eq: f64,
+    next_amplitude_deg: Option<f64>,
+}
+
+/// The largest start of the average-conditions iteration, deg. Where the fixed design's
+/// first-order amplitude is larger (beyond 90 deg above α = 15 deg on the 80° delta) the
+/// iteration starts here: a forced roll much beyond it puts the leeward leading edge past 90 deg
+/// of effective sweep and has blown the wake up in free roll (docs/unsteady.md, section 7).
+const ITERATE_START_CAP_DEG: f64 = 60.0;
+
+/// The iteration's settings: the library defaults (spread 0.2, 1 % tolerance, eight iterates),
+/// with the identification's cycles per run.
+fn iterate_options() -> IterateOptions {
+    IterateOptions {
+        cycles: CYCLES,
+        ..IterateOptions::default()
+    }
+}
+
+/// Run (or read back) the average-conditions iteration at every row whose case has a rig,
+/// starting from `start_deg` or the fixed design's first-order cycle; parallel over α.
+fn iterate_rows(
+    case: &Path,
+    text: &str,
+    rows: &mut [Row],
+    k0: f64,
+    start_deg: Option<f64>,
+    out_dir: Option<&Path>,
+) -> Result<(), String> {
+    let cache_path = out_dir.map(|d| d.join("identified.json"));
+    let stored = read_stored(cache_path.as_deref());
+    let opts = iterate_options();
+    let done: Vec<Result<(IterateRow, Option<StoredIterate>), String>> = rows
+        .par_iter()
+        .map(|row| {
+            crate::case::with_case_dir(case, || {
+                let (setup, rig) = setup_at(text, row.alpha_deg)?;
+                let empty = |end: IterateEnd, note: String| IterateRow {
+                    end: serde_json::to_value(end).unwrap_or_default(),
+                    start_amplitude_deg: None,
+                    iterates: Vec::new(),
+                    amplitude_deg: None,
+                    period_s: None,
+                    stable: None,
+                    cl_beta: None,
+                    cl_p0: None,
+                    cl_pbeta: None,
+                    cl_pp: None,
+                    damping_residual: None,
+                    note: Some(note),
+                };
+                let c1 = match (&setup.motion, rig) {
+                    (Motion::FreeRoll(f), true) => f.c1,
+                    _ => {
+                        return Ok((
+                            empty(IterateEnd::NoCycle, "no iteration: the case has no rig".into()),
+                            None,
+                        ));
+                    }
+                };
+                // the start: the fixed design's first-order cycle, capped at ITERATE_START_CAP_DEG
+                let Some(a0) = start_deg
+                    .or(row.theory_amplitude_deg.map(|a| a.min(ITERATE_START_CAP_DEG)))
+                    .map(f64::to_radians)
+                else {
+                    return Ok((
+                        empty(
+                            IterateEnd::NoCycle,
+                            "no iteration: the fixed design finds no cycle to start from".into(),
+                        ),
+                        None,
+                    ));
+                };
+                let alpha = row.alpha_deg.to_radians();
+                let (_, b_ref, _) = setup.lattice.lattice().reference();
+                let k_start = 0.5 * b_ref * (-c1 * row.cl_beta * alpha.sin()).sqrt();
+                if !(k_start.is_finite() && k_start > 0.0) {
+                    return Ok((
+                        empty(
+                            IterateEnd::NoRestoringStiffness,
+                            "no iteration: the fixed design's Cl_beta does not restore (no start frequency)".into(),
+                        ),
+                        None,
+                    ));
+                }
+                let key = fnv(&[format!(
+                    "{}|c1={c1:?}|start=({a0:?},{k_start:?})|{opts:?}|v{}",
+                    key_of(&setup, row.alpha_deg, k0),
+                    env!("CARGO_PKG_VERSION")
+                )
+                .as_bytes()]);
+                let (result, fresh) = match stored.average_conditions.iter().find(|e| e.key == key) {
+                    Some(e) => (e.result.clone(), false),
+                    None => (
+                        match setup.lattice.iterate_average_conditions(c1, (a0, k_start), &opts) {
+                            Ok(r) => r,
+                            // a forced roll that fails (a wake blow-up at a large iterate) ends
+                            // this α's iteration with the reason, never the others'
+                            Err(e) => {
+                                let mut row = empty(IterateEnd::NoCycle, format!("the iteration stopped: {e}"));
+                                row.end = serde_json::json!({"reason": "error", "message": e.to_string()});
+                                row.start_amplitude_deg = Some(a0.to_degrees());
+                                return Ok((row, None));
+                            }
+                        },
+                        true,
+                    ),
+                };
+                let brief = result
+                    .iterates
+                    .iter()
+                    .map(|it| {
+                        let c = it.derivatives.design.first();
+                        IterateBrief {
+                            amplitude_deg: it.amplitude.to_degrees(),
+                            reduced_frequency: it.reduced_frequency,
+                            cl_beta_eq: c.map_or(f64::NAN, |c| c.cl_beta_equivalent),
+                            cl_p_eq: c.map_or(f64::NAN, |c| c.cl_p_equivalent),
+                            next_amplitude_deg: it.next.and_then(|n| n.amplitude).map(f64::to_degrees),
+                        }
+                    })
+                    .collect();
+                let last = result.iterates.last().map(|it| &it.derivatives);
+                let note = match result.end {
+                    IterateEnd::Converged => None,
+                    IterateEnd::NoRestoringStiffness => {
+                        Some("no cycle: the stiffness at the last iterate does not restore".into())
+                    }
+                    IterateEnd::NoCycle => Some("no cycle: the damping re-identified at the last iterate has no positive zero".into()),
+                    IterateEnd::AmplitudeBeyondLimit { amplitude } => Some(format!(
+                        "no bounded cycle: the next amplitude, {:.0} deg, is beyond {:.0} deg (its design would roll past 90 deg)",
+                        amplitude.to_degrees(),
+                        90.0 / (1.0 + opts.spread)
+                    )),
+                    IterateEnd::MaxIterations { amplitude_change } => Some(format!(
+                        "not converged in {} iterates (last amplitude change {:.1} %)",
+                        opts.max_iterations,
+                        100.0 * amplitude_change
+                    )),
+                };
+                let out = IterateRow {
+                    end: serde_json::to_value(result.end).unwrap_or_default(),
+                    start_amplitude_deg: Some(a0.to_degrees()),
+                    iterates: brief,
+                    amplitude_deg: result.cycle.and_then(|c| c.amplitude).map(f64::to_degrees),
+                    period_s: result
+                        .cycle
+                        .and_then(|c| setup.time_unit_s.map(|u| 2.0 * std::f64::consts::PI / c.omega * u)),
+                    stable: result.cycle.map(|c| c.stable),
+                    cl_beta: last.map(|d| d.cl_beta),
+                    cl_p0: last.map(|d| d.cl_p0),
+                    cl_pbeta: last.map(|d| d.cl_pbeta),
+                    cl_pp: last.map(|d| d.cl_pp),
+                    damping_residual: last.map(|d| d.damping_residual),
+                    note,
+                };
+                Ok((out, fresh.then_some(StoredIterate { key, result })))
+            })
+        })
+        .collect();
+    let mut fresh = Vec::new();
+    let mut first_error = None;
+    for (row, r) in rows.iter_mut().zip(done) {
+        match r {
+            Ok((it, st)) => {
+                row.average_conditions = Some(it);
+                fresh.extend(st);
+            }
+            Err(e) => {
+                first_error.get_or_insert(e);
+            }
+        }
+    }
+    if let Some(p) = cache_path
+        && !fresh.is_empty()
+    {
+        let mut stored = read_stored(Some(&p));
+        stored
+            .average_conditions
+            .retain(|e| fresh.iter().all(|f| f.key != e.key));
+        stored.average_conditions.extend(fresh);
+        write_stored(&p, &stored)?;
+    }
+    match first_error {
+        Some(e) => Err(format!("{}: {e}", case.display())),
+        None => Ok(()),
+    }
+}
+
+fn iterate_table(rows: &[Row]) -> String {
+    let mut s = String::new();
+    let o = iterate_options();
+    let _ = writeln!(
+        s,
+        "average-conditions iteration (Eqs. 2-3 re-identified at each iterate (A, k) on A(1 +- {}), k(1 + {}); tolerance {} %):\n{:>7} {:>8} {:>4} {:>10} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9}",
+        o.spread,
+        o.spread,
+        100.0 * o.tolerance,
+        "alpha",
+        "start A",
+        "its",
+        "A deg",
+        "P s",
+        "stable",
+        "Cl_p0",
+        "Cl_pbeta",
+        "Cl_pp",
+        "resid"
+    );
+    let f = |v: Option<f64>, p: usize| v.map_or("-".to_string(), |x| format!("{x:.p$}"));
+    for r in rows {
+        let Some(it) = &r.average_conditions else { continue };
+        let _ = writeln!(
+            s,
+            "{:>7.2} {:>8} {:>4} {:>10} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9}",
+            r.alpha_deg,
+            f(it.start_amplitude_deg, 2),
+            it.iterates.len(),
+            f(it.amplitude_deg, 2),
+            f(it.period_s, 3),
+            it.stable.map_or("-", |b| if b { "yes" } else { "no" }),
+            f(it.cl_p0, 4),
+            f(it.cl_pbeta, 3),
+            f(it.cl_pp, 2),
+            it.damping_residual.map_or("-".to_string(), |x| format!("{x:.1e}")),
+        );
+    }
+    for r in rows {
+        if let Some(n) = r.average_conditions.as_ref().and_then(|i| i.note.as_ref()) {
+            let _ = writeln!(s, "  alpha {:.2} (average conditions): {n}", r.alpha_deg);
+        }
+    }
+    s
 }
 
 fn rows_table(rows: &[Row]) -> String {
@@ -562,6 +860,7 @@ fn theory_row(setup: &crate::unsteady_cmd::Setup, rig: bool, id: &Identified) ->
         theory_period_s: per,
         theory_stable: stable,
         theory_note: note,
+        average_conditions: None,
         reference_area: id.reference_area,
         reference_span: id.reference_span,
     }

@@ -220,6 +220,12 @@ enum Command {
         /// Print one JSON array (one object per alpha) instead of a table.
         #[arg(long)]
         json: bool,
+        /// Also run the paper's outer iteration with the derivatives re-identified at each
+        /// iterate's own amplitude and frequency (the average dynamic conditions), from the
+        /// fixed design's cycle (capped at 60 deg) or from --at-iterate=START_DEG; minutes per
+        /// alpha, cached in --out.
+        #[arg(long = "at-iterate", value_name = "START_DEG", num_args = 0..=1, require_equals = true)]
+        at_iterate: Option<Option<f64>>,
     },
     /// Bifurcation diagram: continue the exact limit cycle in one parameter from the Hopf point and
     /// from the case's cycles, with stability, folds and the first-order branches.
@@ -441,7 +447,8 @@ fn main() -> ExitCode {
             reduced_frequency,
             out,
             json,
-        } => wingrock_cli::identify(&case, &alpha_deg, reduced_frequency, out.as_deref(), json)
+            at_iterate,
+        } => wingrock_cli::identify(&case, &alpha_deg, reduced_frequency, out.as_deref(), json, at_iterate)
             .map(Report::text)
             .map_err(Failure::from),
         Command::Unsteady {

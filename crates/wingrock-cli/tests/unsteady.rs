@@ -207,6 +207,90 @@ fn identify_writes_a_table_case_that_predict_runs_and_reruns_from_the_cache() {
     assert!(refilled.contains("\"attached\""), "{refilled}");
 }
 
+/// `identify --at-iterate`: the paper's outer iteration with the derivatives re-identified at
+/// each iterate. Every row says why it stopped; a converged row's last iterate moved by less
+/// than the 1 % tolerance and no other row carries a number; the rerun reads the iteration from
+/// the cache (a doctored cache entry shows through), and without the flag no row has the key.
+#[test]
+fn identify_at_iterate_stops_with_a_reason_and_reruns_from_the_cache() {
+    let path = temp_case("identify_iterate_small", SMALL);
+    let dir = path.with_extension("identified");
+    let _ = std::fs::remove_dir_all(&dir);
+    let args = [
+        "identify",
+        path.to_str().unwrap(),
+        "--alpha-deg",
+        "20",
+        "--alpha-deg",
+        "30",
+        "--reduced-frequency",
+        "0.1",
+        "--out",
+        dir.to_str().unwrap(),
+        "--json",
+        // the small lattice's fixed design finds no cycle to start from: start at 20 deg
+        "--at-iterate=20",
+    ];
+    let first = run(&args);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    let rows: serde_json::Value = serde_json::from_slice(&first.stdout).unwrap();
+    let mut converged = 0;
+    for r in rows.as_array().unwrap() {
+        let it = &r["average_conditions"];
+        let reason = it["end"]["reason"].as_str().unwrap_or_else(|| panic!("{r}"));
+        let iterates = it["iterates"].as_array().unwrap();
+        match reason {
+            "converged" => {
+                converged += 1;
+                let a = it["amplitude_deg"].as_f64().unwrap();
+                assert!(a > 0.0 && a < 90.0, "{it}");
+                assert!(it["period_s"].as_f64().is_some_and(|p| p > 0.0), "{it}");
+                let last = iterates.last().unwrap();
+                let (a_i, a_next) = (
+                    last["amplitude_deg"].as_f64().unwrap(),
+                    last["next_amplitude_deg"].as_f64().unwrap(),
+                );
+                assert!(((a_next - a_i) / a_i).abs() < 0.01, "{it}");
+                assert_eq!(a, a_next, "the cycle is the last iterate's Eq. 9 root");
+            }
+            "no_cycle" | "no_restoring_stiffness" | "amplitude_beyond_limit" | "max_iterations" | "error" => {
+                assert!(it["amplitude_deg"].is_null() && it["period_s"].is_null(), "{it}");
+                assert!(it["note"].as_str().is_some(), "{it}");
+            }
+            other => panic!("unknown end {other}: {it}"),
+        }
+        for i in iterates {
+            assert!(i["Cl_p_eq"].as_f64().is_some_and(f64::is_finite), "{i}");
+        }
+    }
+    eprintln!("{converged} converged: {rows}");
+    // the rerun answers from the cache, bit for bit
+    let second = run(&args);
+    assert!(second.status.success());
+    assert_eq!(first.stdout, second.stdout);
+    // a doctored cached iteration shows through: nothing was recomputed
+    let cache_path = dir.join("identified.json");
+    let mut cache: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&cache_path).unwrap()).unwrap();
+    let stored = cache["average_conditions"].as_array_mut().unwrap();
+    assert_eq!(stored.len(), 2, "one cached iteration per angle");
+    for e in stored.iter_mut() {
+        e["result"]["iterates"][0]["amplitude"] = serde_json::json!(0.123);
+    }
+    std::fs::write(&cache_path, serde_json::to_string(&cache).unwrap()).unwrap();
+    let third: serde_json::Value = serde_json::from_slice(&run(&args).stdout).unwrap();
+    for r in third.as_array().unwrap() {
+        let a0 = r["average_conditions"]["iterates"][0]["amplitude_deg"]
+            .as_f64()
+            .unwrap();
+        assert!((a0 - 0.123f64.to_degrees()).abs() < 1e-9, "{r}");
+    }
+    // without the flag the rows keep their contract
+    let plain: serde_json::Value = serde_json::from_slice(&run(&args[..args.len() - 1]).stdout).unwrap();
+    for r in plain.as_array().unwrap() {
+        assert!(r.get("average_conditions").is_none(), "{r}");
+    }
+}
+
 /// `[model] aero = "unsteady"` in a sweep: the identification, the theory through the ordinary
 /// sweep (its JSON keys are those of any sweep), and with `[sweep] free_roll = true` a
 /// `free_roll` object per α; a rerun reads the identification from the cache and answers the

@@ -510,7 +510,7 @@ fn identify(
         }
     };
     let alphas = floats(alpha_deg)?;
-    let result = py.detach(|| wingrock_cli::identify(&path, &alphas, reduced_frequency, out.as_deref(), true));
+    let result = py.detach(|| wingrock_cli::identify(&path, &alphas, reduced_frequency, out.as_deref(), true, None));
     let text = result.map_err(|message| {
         raise(
             py,

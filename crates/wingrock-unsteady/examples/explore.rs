@@ -187,7 +187,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let mut l = last.borrow_mut();
                 let (phi_1, phi_2, _) = *l;
                 if phi_1.abs() > phi_2.abs() && phi_1.abs() >= p.phi.abs() && phi_1 * phi_2 > 0.0 {
-                    eprint!("{:.0}:{:+.1} ", p.time, phi_1.to_degrees());
+                    eprint!("{:.0}:{:+.3} ", p.time, phi_1.to_degrees());
                 }
                 *l = (p.phi, phi_1, p.time);
             };
@@ -276,6 +276,66 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 );
             }
             println!("period {:.1} steps {} {:?}", period, out.stats.steps, t0.elapsed());
+        }
+        "iterate" => {
+            // the outer iteration at the average dynamic conditions (docs/unsteady.md): from
+            // START_AMP (deg) and START_K, the rig of the fixtures (C1 from Ixx 2.7e-4 slug ft²
+            // scaled by span cubed, 50 ft/s, sea level)
+            let n = env("N", 8.0) as usize;
+            let sweep = env("SWEEP", 80.0);
+            let g = delta_wing(sweep.to_radians())?;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let a = env("ALPHA", 12.5).to_radians();
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.0625),
+                wake_length: env("WL", 3.0),
+                core_fraction: env("CF", 0.5),
+                apex: apex(),
+                ..Default::default()
+            };
+            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
+            let (s_ref, b_ref, _) = ul.lattice().reference();
+            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
+            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let it = IterateOptions {
+                spread: env("SPREAD", 0.2),
+                tolerance: env("TOL", 0.01),
+                max_iterations: env("MAXIT", 8.0) as usize,
+                ..Default::default()
+            };
+            let t0 = Instant::now();
+            let out = ul.iterate_average_conditions(
+                inertia.c1,
+                (env("START_AMP", 9.0).to_radians(), env("START_K", 0.0166)),
+                &it,
+            )?;
+            for (i, s) in out.iterates.iter().enumerate() {
+                let d = &s.derivatives;
+                println!(
+                    "iterate {i}: A {:.3} deg k {:.5} | Clb {:.4} Clp0 {:+.5} Clpb {:+.4} Clpp {:+.4} resid {:.1e} | Clp_eq {:?} | next {:?}",
+                    s.amplitude.to_degrees(),
+                    s.reduced_frequency,
+                    d.cl_beta,
+                    d.cl_p0,
+                    d.cl_pbeta,
+                    d.cl_pp,
+                    d.damping_residual,
+                    d.design
+                        .iter()
+                        .map(|r| (r.amplitude.to_degrees(), r.reduced_frequency, r.cl_p_equivalent))
+                        .collect::<Vec<_>>(),
+                    s.next.map(|c| (c.amplitude.map(f64::to_degrees), c.reduced_frequency)),
+                );
+            }
+            let period_s = out.cycle.map(|c| 2.0 * std::f64::consts::PI / c.omega / 50.0);
+            println!(
+                "end {:?} cycle {:?} period {:?} s  {:?}",
+                out.end,
+                out.cycle
+                    .map(|c| (c.amplitude.map(f64::to_degrees), c.reduced_frequency, c.stable)),
+                period_s,
+                t0.elapsed()
+            );
         }
         "debug" => {
             let spec = LatticeSpec::new(8, 8, Spacing::Uniform);

@@ -254,7 +254,7 @@ pub fn fit(
 
 /// The first-order (describing-function) limit cycle of $\phi'' = C_1 C_l$ with the identified
 /// derivatives: Eq. 7's frequency and Eq. 9's amplitude in the form of the module docs.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct FirstOrderCycle {
     /// $\Omega' = \Omega c_r/V = \sqrt{-C_1 C_{l_\beta}\sin\alpha}$.
     pub omega: f64,

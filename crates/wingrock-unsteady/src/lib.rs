@@ -14,7 +14,9 @@
 //!
 //! with [`biot_savart`] (flat struct-of-arrays sums, tested on their own), [`cycle`] (limit-cycle
 //! measurement), [`steady`] (the steady ring solve the attached limit must reproduce) and
-//! [`identify`] (the Eq. 2–3 derivatives fitted to forced-roll cycles: the link to the theory).
+//! [`identify`] (the Eq. 2–3 derivatives fitted to forced-roll cycles: the link to the theory),
+//! and [`average_conditions`] (the paper's outer iteration with those derivatives re-identified
+//! at each iterate's own amplitude and frequency).
 //!
 //! Conventions: wing-fixed geometry axes inside ($x$ aft, $y$ right, $z$ up); coefficients in body
 //! axes ($x$ forward, $y$ right, $z$ down), $C_l$ positive right wing down; lengths in root chords
@@ -37,6 +39,7 @@
 // Index loops mirror the subscripts of the equations (ring (i, j), segment s).
 #![allow(clippy::needless_range_loop)]
 
+pub mod average_conditions;
 pub mod biot_savart;
 pub mod cycle;
 pub mod error;
@@ -50,6 +53,7 @@ pub mod run;
 pub mod steady;
 pub mod wake;
 
+pub use average_conditions::{AverageConditionsCycle, Iterate, IterateEnd, IterateOptions, iterate_average_conditions};
 pub use cycle::CycleMeasurement;
 pub use error::UnsteadyError;
 pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives, derivative_table};
