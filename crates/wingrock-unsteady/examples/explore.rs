@@ -277,6 +277,56 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             }
             println!("period {:.1} steps {} {:?}", period, out.stats.steps, t0.elapsed());
         }
+        "envelope" => {
+            // the free-roll cycle bracketed by the envelopes of a few releases (docs/unsteady.md):
+            // RELEASES (deg, comma separated), TMAX c_r/V each, SKIP peaks left out
+            let n = env("N", 8.0) as usize;
+            let sweep = env("SWEEP", 80.0);
+            let g = delta_wing(sweep.to_radians())?;
+            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+            let a = env("ALPHA", 12.5).to_radians();
+            let opts = UnsteadyOptions {
+                time_step: env("DT", 0.0625),
+                wake_length: env("WL", 3.0),
+                core_fraction: env("CF", 0.5),
+                apex: apex(),
+                ..Default::default()
+            };
+            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
+            let (s_ref, b_ref, _) = ul.lattice().reference();
+            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
+            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let releases: Vec<f64> = std::env::var("RELEASES")
+                .unwrap_or_else(|_| "10.5,11.3,12".into())
+                .split(',')
+                .map(|x| x.trim().parse::<f64>().map(f64::to_radians))
+                .collect::<Result<_, _>>()?;
+            let t0 = Instant::now();
+            let pts = ul.free_roll_envelope(&releases, inertia, env("TMAX", 500.0), env("SKIP", 2.0) as usize)?;
+            for p in &pts {
+                println!(
+                    "release {:.3} deg: mean amplitude {:.4} deg, growth {:+.5} %/cycle, period {:.3} c_r/V = {:.4} s, {} peaks",
+                    p.release.to_degrees(),
+                    p.amplitude.to_degrees(),
+                    100.0 * p.growth_per_cycle,
+                    p.period,
+                    p.period / 50.0,
+                    p.peaks
+                );
+            }
+            match envelope_cycle(&pts) {
+                Some(c) => println!(
+                    "cycle: A = {:.3} deg (bracket {:.3} to {:.3}), period {:.3} c_r/V = {:.4} s  {:?}",
+                    c.amplitude.to_degrees(),
+                    c.bracket.0.to_degrees(),
+                    c.bracket.1.to_degrees(),
+                    c.period,
+                    c.period / 50.0,
+                    t0.elapsed()
+                ),
+                None => println!("no pair of releases brackets a cycle  {:?}", t0.elapsed()),
+            }
+        }
         "iterate" => {
             // the outer iteration at the average dynamic conditions (docs/unsteady.md): from
             // START_AMP (deg) and START_K, the rig of the fixtures (C1 from Ixx 2.7e-4 slug ft²

@@ -16,7 +16,9 @@
 //! measurement), [`steady`] (the steady ring solve the attached limit must reproduce) and
 //! [`identify`] (the Eq. 2–3 derivatives fitted to forced-roll cycles: the link to the theory),
 //! and [`average_conditions`] (the paper's outer iteration with those derivatives re-identified
-//! at each iterate's own amplitude and frequency).
+//! at each iterate's own amplitude and frequency), with [`envelope`] (the free-roll cycle
+//! bracketed by the amplitude growth of a few releases, where a single run would take hundreds
+//! of cycles to settle).
 //!
 //! Conventions: wing-fixed geometry axes inside ($x$ aft, $y$ right, $z$ up); coefficients in body
 //! axes ($x$ forward, $y$ right, $z$ down), $C_l$ positive right wing down; lengths in root chords
@@ -42,6 +44,7 @@
 pub mod average_conditions;
 pub mod biot_savart;
 pub mod cycle;
+pub mod envelope;
 pub mod error;
 pub mod identify;
 pub mod lag;
@@ -55,6 +58,7 @@ pub mod wake;
 
 pub use average_conditions::{AverageConditionsCycle, Iterate, IterateEnd, IterateOptions, iterate_average_conditions};
 pub use cycle::CycleMeasurement;
+pub use envelope::{EnvelopeCycle, EnvelopePoint, envelope_cycle, envelope_point};
 pub use error::UnsteadyError;
 pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives, derivative_table};
 pub use lag::{LagCycle, LagFit, LagSplit, fit_lag};
