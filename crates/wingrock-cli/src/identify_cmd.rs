@@ -26,6 +26,9 @@ fn design(k0: f64) -> Vec<(f64, f64)> {
 /// The design's description for the output.
 const DESIGN_TEXT: &str = "A = 5, 15, 25 deg at k0 and 15 deg at 2 k0";
 
+/// The reason of an angle not started because the caller cancelled the sweep.
+const CANCELLED: &str = "cancelled before it started";
+
 /// The default reference reduced frequency of the design.
 pub(crate) const DEFAULT_K0: f64 = 0.025;
 
@@ -190,6 +193,7 @@ fn identified_rows(
     alphas: &[f64],
     k0: f64,
     out_dir: Option<&Path>,
+    observer: &dyn wingrock_sweep::Progress,
 ) -> Result<(Vec<Row>, Vec<(f64, String)>), String> {
     let at = |e: String| format!("{}: {e}", case.display());
     check(alphas, k0).map_err(at)?;
@@ -198,7 +202,10 @@ fn identified_rows(
     let results: Vec<Result<(Row, Option<Identified>), String>> = alphas
         .par_iter()
         .map(|&a| {
-            crate::case::with_case_dir(case, || {
+            if observer.cancelled() {
+                return Err(CANCELLED.to_string());
+            }
+            let r = crate::case::with_case_dir(case, || {
                 let (setup, rig) = setup_at(text, a)?;
                 let key = key_of(&setup, a, k0);
                 let hit = stored.entries.iter().find(|e| e.key == key).cloned();
@@ -210,7 +217,9 @@ fn identified_rows(
                 };
                 let row = theory_row(&setup, rig, &id);
                 Ok((row, fresh.then_some(id)))
-            })
+            });
+            observer.advance(1);
+            r
         })
         .collect();
     // one α that fails (a wake blow-up in one forced roll, say) is a failed point with its
@@ -280,7 +289,7 @@ pub fn identify(
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(DEFAULT_K0);
-    let (mut rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir)?;
+    let (mut rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir, &wingrock_sweep::Silent)?;
     if let Some(start) = at_iterate {
         let cap = 90.0 / (1.0 + iterate_options().spread);
         if let Some(a) = start.filter(|a| !(a.is_finite() && *a > 0.0 && *a <= cap)) {
@@ -1032,13 +1041,32 @@ pub(crate) fn unsteady_sweep(
     out: Option<&Path>,
     json: bool,
     csv_out: bool,
+    observer: Option<&dyn wingrock_sweep::Progress>,
 ) -> Result<crate::output::Report, String> {
     let at = |e: String| format!("{}: {e}", path.display());
     if let Some(dir) = out {
         crate::sweep_cmd::check_out_dir(dir)?;
     }
     let raw = IdentifySource::parse(text).map_err(|e| at(e.to_string()))?;
-    let (rows, failed) = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out)?;
+    // progress: one unit per identified angle and one per free roll; a bar on a terminal
+    let bar;
+    let observer = match observer {
+        Some(o) => o,
+        None => {
+            bar = crate::sweep_cmd::progress()?;
+            bar.as_ref()
+        }
+    };
+    let n = us.alphas_deg.len() as u64;
+    observer.set_total(if us.free_roll { 2 * n } else { n });
+    let identified = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out, observer);
+    let (rows, failed) = match identified {
+        Ok(r) => r,
+        Err(e) => {
+            observer.finish();
+            return Err(e);
+        }
+    };
     // the theory: the identified table through the ordinary sweep (and a file for a rerun)
     let table = table_case(&raw, &rows, path)?;
     if let Some(dir) = out {
@@ -1047,8 +1075,11 @@ pub(crate) fn unsteady_sweep(
     }
     let case =
         wingrock_case::SweepCase::parse(&table, "identified").map_err(|e| at(format!("the identified table: {e}")))?;
-    let result =
-        wingrock_sweep::run(&case.spec, crate::sweep_cmd::progress()?.as_ref()).map_err(|e| at(e.to_string()))?;
+    // the theory on the table costs milliseconds: no progress of its own
+    let result = wingrock_sweep::run(&case.spec, &wingrock_sweep::Silent).map_err(|e| {
+        observer.finish();
+        at(e.to_string())
+    })?;
     let mut report = crate::sweep_cmd::finish(&path.display().to_string(), &case, &result, out, json, csv_out)?;
     // the angles whose identification failed: error points of the sweep
     report.points += failed.len();
@@ -1066,13 +1097,16 @@ pub(crate) fn unsteady_sweep(
         report.text = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
     }
     if !us.free_roll {
+        observer.finish();
         if !json && !csv_out {
             report.text.push_str(&rows_table(&rows));
             report.text.push_str(&failed_text(&failed));
         }
         return Ok(report);
     }
-    let free = free_rolls(path, text, &us.alphas_deg, out)?;
+    let free = free_rolls(path, text, &us.alphas_deg, out, observer);
+    observer.finish();
+    let free = free?;
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
     // --json prints the point array; results.json holds it under "points"
     let attach = |v: &mut serde_json::Value| -> Result<(), String> {
@@ -1110,12 +1144,36 @@ pub(crate) fn unsteady_sweep(
 
 /// The free rolls at `alphas` (parallel), from the cache in `out/identified.json` where their
 /// keys are there; the fresh ones are added to it.
-fn free_rolls(path: &Path, text: &str, alphas: &[f64], out: Option<&Path>) -> Result<Vec<FreeRollRow>, String> {
+fn free_rolls(
+    path: &Path,
+    text: &str,
+    alphas: &[f64],
+    out: Option<&Path>,
+    observer: &dyn wingrock_sweep::Progress,
+) -> Result<Vec<FreeRollRow>, String> {
     let cache_path = out.map(|d| d.join("identified.json"));
     let mut stored = read_stored(cache_path.as_deref());
     let runs: Vec<(FreeRollRow, Option<StoredFreeRoll>)> = alphas
         .par_iter()
-        .map(|&a| free_roll_one(path, text, a, &stored.free_roll))
+        .map(|&a| {
+            if observer.cancelled() {
+                let row = FreeRollRow {
+                    alpha_deg: a,
+                    status: "error".into(),
+                    amplitude_deg: None,
+                    period_s: None,
+                    last_cycle_amplitude_deg: None,
+                    last_cycle_period_s: None,
+                    last_cycle_growth: None,
+                    time: 0.0,
+                    reason: Some(CANCELLED.into()),
+                };
+                return (row, None);
+            }
+            let r = free_roll_one(path, text, a, &stored.free_roll);
+            observer.advance(1);
+            r
+        })
         .collect();
     let fresh: Vec<StoredFreeRoll> = runs.iter().filter_map(|(_, f)| f.clone()).collect();
     let free: Vec<FreeRollRow> = runs.into_iter().map(|(r, _)| r).collect();
@@ -1186,10 +1244,17 @@ pub(crate) fn unsteady_shard(
         .collect();
     let mut failed = Vec::new();
     if !owned.is_empty() {
-        let (_, f) = identified_rows(path, text, &owned, DEFAULT_K0, Some(&cache_dir))?;
+        let (_, f) = identified_rows(
+            path,
+            text,
+            &owned,
+            DEFAULT_K0,
+            Some(&cache_dir),
+            &wingrock_sweep::Silent,
+        )?;
         failed = f;
         if us.free_roll {
-            free_rolls(path, text, &owned, Some(&cache_dir))?;
+            free_rolls(path, text, &owned, Some(&cache_dir), &wingrock_sweep::Silent)?;
         }
     }
     let file = UnsteadyShardFile {
@@ -1275,6 +1340,11 @@ pub(crate) fn unsteady_merge(
                 joined.free_roll.push(e);
             }
         }
+        for e in st.average_conditions {
+            if joined.average_conditions.iter().all(|j| j.key != e.key) {
+                joined.average_conditions.push(e);
+            }
+        }
     }
     write_stored(&out.join("identified.json"), &joined)?;
     let path = std::path::PathBuf::from(&shards[0].case_path);
@@ -1282,7 +1352,7 @@ pub(crate) fn unsteady_merge(
     let us = wingrock_case::UnsteadySweep::detect(text)
         .map_err(|e| format!("{}: {e}", path.display()))?
         .ok_or_else(|| format!("{}: not an unsteady sweep case", path.display()))?;
-    unsteady_sweep(&path, text, &us, Some(out), json, csv_out)
+    unsteady_sweep(&path, text, &us, Some(out), json, csv_out, None)
 }
 
 fn free_roll_table(free: &[FreeRollRow]) -> String {

@@ -64,6 +64,7 @@ pub fn sweep(
             out,
             json,
             csv_out,
+            observer,
         )?);
     }
     sweep_cmd::sweep(source, out, json, csv_out, observer)

@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyList, PyString, PyTuple};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 use wingrock_cli::{CaseSource, DerivativesInput, Failure, Format, Report, SimulateLimits};
 
@@ -387,23 +388,36 @@ fn aero(
 /// The progress of a sweep, handed to a Python callable `(done, total)`: the GIL is taken
 /// only for the call, and the lock makes the calls in order (done never decreases). The first
 /// exception the callback raises stops the calls and is raised when the sweep ends.
+/// The sweep's observer: the optional Python progress callable, and the cancel flag that Ctrl-C
+/// (or an exception raised by the callable) sets.
 struct Callback {
-    callback: Py<PyAny>,
+    callback: Option<Py<PyAny>>,
     state: Mutex<(u64, u64, Option<PyErr>)>,
+    cancel: AtomicBool,
 }
 
 impl Callback {
+    fn new(callback: Option<Py<PyAny>>) -> Self {
+        Self {
+            callback,
+            state: Mutex::new((0, 0, None)),
+            cancel: AtomicBool::new(false),
+        }
+    }
+
     fn report(&self, update: impl FnOnce(&mut (u64, u64, Option<PyErr>))) {
         let Ok(mut state) = self.state.lock() else {
             return;
         };
         update(&mut state);
+        let Some(callback) = &self.callback else { return };
         if state.2.is_some() {
             return;
         }
         let (done, total) = (state.0, state.1);
-        if let Err(e) = Python::attach(|py| self.callback.call1(py, (done, total)).map(drop)) {
+        if let Err(e) = Python::attach(|py| callback.call1(py, (done, total)).map(drop)) {
             state.2 = Some(e);
+            self.cancel.store(true, Ordering::Relaxed);
         }
     }
 }
@@ -415,6 +429,42 @@ impl wingrock_cli::Progress for Callback {
     fn advance(&self, n: u64) {
         self.report(|s| s.0 += n);
     }
+    fn cancelled(&self) -> bool {
+        self.cancel.load(Ordering::Relaxed)
+    }
+}
+
+/// [`run`] on a worker thread while this thread, between short sleeps without the GIL, checks
+/// for signals: Ctrl-C sets `cancel`, the sweep stops before its next point (the points already
+/// running finish), and the `KeyboardInterrupt` is raised. Python runs signal handlers on the
+/// main thread only, so the rayon workers cannot see it themselves.
+fn run_interruptible<T: Send>(
+    py: Python<'_>,
+    source: CaseSource,
+    cancel: &AtomicBool,
+    f: impl FnOnce(&CaseSource) -> Result<T, Failure> + Send,
+) -> PyResult<T> {
+    let poll = std::time::Duration::from_millis(20);
+    let (result, source) = std::thread::scope(|scope| -> PyResult<_> {
+        let worker = scope.spawn(move || (f(&source), source));
+        while !worker.is_finished() {
+            py.detach(|| std::thread::sleep(poll));
+            if let Err(e) = py.check_signals() {
+                cancel.store(true, Ordering::Relaxed);
+                py.detach(|| {
+                    while !worker.is_finished() {
+                        std::thread::sleep(poll);
+                    }
+                });
+                return Err(e);
+            }
+        }
+        worker
+            .join()
+            .map_err(|_| pyo3::exceptions::PyRuntimeError::new_err("internal: the sweep's worker panicked"))
+    })?;
+    warn_notes(py, &source)?;
+    result.map_err(|e| raise(py, e))
 }
 
 /// Wing rock across the case's angles of attack, configurations and speeds
@@ -424,24 +474,18 @@ impl wingrock_cli::Progress for Callback {
 /// `iterations`, `configuration`, `flight`, `speed`, `derivatives`, `linear`);
 /// `wingrock.columns(result)` turns it into numpy columns. `progress`, a callable, is called
 /// as `progress(done, total)` while the sweep runs (from worker threads, holding the GIL only
-/// for the call). `strict=True` raises if any point failed.
+/// for the call); for an unsteady case a unit is one identified angle or one free roll. Ctrl-C
+/// (or an exception raised by `progress`) stops the sweep before its next point and raises it.
+/// `strict=True` raises if any point failed.
 #[pyfunction]
 #[pyo3(signature = (case, *, progress = None, strict = false))]
 fn sweep(py: Python<'_>, case: &Bound<'_, PyAny>, progress: Option<Py<PyAny>>, strict: bool) -> PyResult<Py<PyAny>> {
     let source = case_source(py, case)?;
-    let callback = progress.filter(|p| !p.is_none(py)).map(|callback| Callback {
-        callback,
-        state: Mutex::new((0, 0, None)),
-    });
-    let (report, callback) = run(py, source, move |s| {
-        let silent = wingrock_cli::SilentProgress;
-        let observer: &dyn wingrock_cli::Progress = match &callback {
-            Some(c) => c,
-            None => &silent,
-        };
-        wingrock_cli::sweep(s, None, true, false, Some(observer)).map(|r| (r, callback))
+    let observer = Callback::new(progress.filter(|p| !p.is_none(py)));
+    let report = run_interruptible(py, source, &observer.cancel, |s| {
+        wingrock_cli::sweep(s, None, true, false, Some(&observer))
     })?;
-    if let Some(e) = callback.and_then(|c| c.state.into_inner().ok().and_then(|s| s.2)) {
+    if let Some(e) = observer.state.into_inner().ok().and_then(|s| s.2) {
         return Err(e);
     }
     points_result(py, report, strict)
@@ -482,16 +526,28 @@ fn looks_like_input(message: &str) -> bool {
 /// `case` is a case file path (str or os.PathLike): the cache key and the case's relative paths
 /// are the file's. `alpha_deg` is a float or a list (default: the case's), `reduced_frequency`
 /// the design's k0 (default 0.025), `out` a directory for `identified.json` (the cache, read back
-/// on a rerun) and `identified.toml` (the derivative table for `sweep`).
+/// on a rerun) and `identified.toml` (the derivative table for `sweep`). `at_iterate` runs the
+/// paper's outer iteration with the derivatives re-identified at each iterate (`identify
+/// --at-iterate`): `True` from the fixed design's cycle, a float from that start amplitude in
+/// degrees; each dict then has `average_conditions`.
 #[pyfunction]
-#[pyo3(signature = (case, *, alpha_deg = None, reduced_frequency = None, out = None))]
+#[pyo3(signature = (case, *, alpha_deg = None, reduced_frequency = None, out = None, at_iterate = None))]
 fn identify(
     py: Python<'_>,
     case: &Bound<'_, PyAny>,
     alpha_deg: Option<&Bound<'_, PyAny>>,
     reduced_frequency: Option<f64>,
     out: Option<PathBuf>,
+    at_iterate: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
+    // None or False: no iteration; True: from the fixed design; a number: from that start
+    let at_iterate: Option<Option<f64>> = match at_iterate {
+        None => None,
+        Some(v) if v.is_instance_of::<pyo3::types::PyBool>() => v.extract::<bool>()?.then_some(None),
+        Some(v) => Some(Some(v.extract::<f64>().map_err(|_| {
+            PyTypeError::new_err("at_iterate: expected True, False or a start amplitude in deg (a float)")
+        })?)),
+    };
     let path: PathBuf = match case.cast::<PyString>() {
         Ok(s) if Path::new(&*s.to_cow()?).is_file() => PathBuf::from(&*s.to_cow()?),
         Ok(_) => {
@@ -510,7 +566,8 @@ fn identify(
         }
     };
     let alphas = floats(alpha_deg)?;
-    let result = py.detach(|| wingrock_cli::identify(&path, &alphas, reduced_frequency, out.as_deref(), true, None));
+    let result =
+        py.detach(|| wingrock_cli::identify(&path, &alphas, reduced_frequency, out.as_deref(), true, at_iterate));
     let text = result.map_err(|message| {
         raise(
             py,

@@ -197,3 +197,23 @@ def test_identify_is_the_cli_json_and_reads_its_cache(tmp_path):
         wingrock.identify(SMALL_IDENTIFY)
     with pytest.raises(wingrock.CaseError, match="reduced-frequency|reduced_frequency"):
         wingrock.identify(path, reduced_frequency=-1.0)
+
+
+def test_identify_at_iterate_is_the_cli_json(tmp_path):
+    path = tmp_path / "small_identify.toml"
+    path.write_text(SMALL_IDENTIFY)
+    # the small lattice's fixed design has no cycle to start from: start at 20 deg
+    py = wingrock.identify(path, alpha_deg=20.0, reduced_frequency=0.1, at_iterate=20.0)
+    js = cli_json("identify", path, "--alpha-deg", "20", "--reduced-frequency", "0.1", "--at-iterate=20")
+    same(py, js)
+    it = py[0]["average_conditions"]
+    assert it["start_amplitude_deg"] == 20.0
+    assert it["end"]["reason"] in {"converged", "no_cycle", "no_restoring_stiffness",
+                                   "amplitude_beyond_limit", "max_iterations", "error"}
+    # False is no iteration, as without the keyword
+    assert "average_conditions" not in wingrock.identify(path, alpha_deg=20.0, reduced_frequency=0.1,
+                                                         at_iterate=False)[0]
+    with pytest.raises(TypeError, match="at_iterate"):
+        wingrock.identify(path, alpha_deg=20.0, at_iterate="yes")
+    with pytest.raises(wingrock.CaseError, match="at-iterate"):
+        wingrock.identify(path, alpha_deg=20.0, at_iterate=80.0)

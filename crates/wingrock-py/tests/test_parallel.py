@@ -1,5 +1,7 @@
 """The GIL is released during a call, a sweep reports progress, and Dask maps points."""
 
+import os
+import signal
 import threading
 import time
 
@@ -76,6 +78,59 @@ def test_callbacks_come_from_worker_threads_holding_the_gil():
 
     wingrock.sweep(TABLE, progress=progress)
     assert seen, "called"
+
+
+def unsteady_sweep_case(n):
+    """A small unsteady sweep (2 x 2 panels, coarse steps): `n` angles, each an identification
+    and a free roll of a fraction of a second."""
+    alphas = ", ".join(str(20.0 + 0.5 * i) for i in range(n))
+    return f"""name = "small delta"
+[geometry]
+planform = "delta"
+sweep_deg = 80.0
+root_chord = 1.0
+moment_ref_x = 0.6
+[lattice]
+n_span = 2
+n_chord = 2
+[mass]
+Ixx = 2.7e-4
+[flight]
+speed = 50.0
+density = 0.002377
+alpha_deg = [{alphas}]
+[unsteady]
+time_step = 0.25
+wake_length = 1.0
+max_time = 40.0
+[model]
+aero = "unsteady"
+[sweep]
+free_roll = true
+"""
+
+
+def test_an_unsteady_sweep_reports_an_identification_and_a_free_roll_per_angle():
+    calls = []
+    result = wingrock.sweep(unsteady_sweep_case(2), progress=lambda d, t: calls.append((d, t)))
+    assert len(result) == 2 and all("free_roll" in r for r in result)
+    done = [d for d, _ in calls]
+    assert done == sorted(done)
+    assert calls[-1] == (4, 4), calls
+
+
+def test_ctrl_c_stops_an_unsteady_sweep_before_its_next_angle():
+    # 60 angles take seconds; SIGINT after 0.3 s must stop the sweep long before the end
+    calls = []
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            wingrock.sweep(unsteady_sweep_case(60), progress=lambda d, t: calls.append((d, t)))
+    finally:
+        timer.cancel()
+    total = 2 * 60
+    assert not calls or calls[-1][0] < total, f"the sweep ran to its end: {calls[-1]}"
 
 
 @pytest.fixture(scope="module")

@@ -14,6 +14,11 @@ pub trait Progress: Sync {
     }
     /// The sweep is over (called also when it fails).
     fn finish(&self) {}
+    /// Whether the caller asked to stop. Long sweeps (the unsteady lattice's, minutes per point)
+    /// check it before each point and report the points not started as cancelled.
+    fn cancelled(&self) -> bool {
+        false
+    }
 }
 
 /// No progress reporting.

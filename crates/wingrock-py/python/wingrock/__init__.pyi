@@ -91,9 +91,12 @@ def identify(
     alpha_deg: Union[float, Sequence[float], None] = ...,
     reduced_frequency: Optional[float] = ...,
     out: Union[str, "os.PathLike[str]", None] = ...,
+    at_iterate: Union[bool, float, None] = ...,
 ) -> List[Record]:
     """Eqs. 2-3, the polynomial and the lag candidates identified from forced-roll cycles of the
-    unsteady lattice: ``wingrock identify --json``, one dict per angle of attack."""
+    unsteady lattice: ``wingrock identify --json``, one dict per angle of attack. ``at_iterate``
+    (True, or a start amplitude in deg) adds ``average_conditions``: the paper's outer iteration
+    with the derivatives re-identified at each iterate (``identify --at-iterate``)."""
 
 def columns(records: Iterable[Record]) -> Dict[str, npt.NDArray[Any]]:
     """Per-point dicts as numpy columns, nested keys flattened with dots."""
