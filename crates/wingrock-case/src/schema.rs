@@ -225,6 +225,9 @@ pub(crate) struct SweepTable {
     pub(crate) max_memory_mib: Option<i64>,
     /// With `model.aero = "unsteady"`: confirm each α by a free-to-roll run of the lattice.
     pub(crate) free_roll: Option<bool>,
+    /// With `model.aero = "unsteady"`: also run the outer iteration with the derivatives
+    /// re-identified at each iterate's average dynamic conditions.
+    pub(crate) average_conditions: Option<bool>,
 }
 
 /// `[experiment]`.

@@ -136,6 +136,13 @@ impl SweepCase {
                 "a free-to-roll confirmation only of the unsteady lattice's sweep",
             ));
         }
+        if raw.sweep.as_ref().and_then(|s| s.average_conditions).is_some() {
+            return Err(CaseError::not_used(
+                "sweep.average_conditions",
+                "without model.aero = \"unsteady\"",
+                "the re-identification at the average dynamic conditions only of the unsteady lattice's sweep",
+            ));
+        }
         let vortex_lift = choice(
             "model.aero",
             m.and_then(|m| m.aero.as_deref()),

@@ -378,6 +378,9 @@ pub struct UnsteadySweep {
     pub alphas_deg: Vec<f64>,
     /// Whether each α is confirmed by a free-to-roll run.
     pub free_roll: bool,
+    /// Whether each α also runs the outer iteration with the derivatives re-identified at the
+    /// average dynamic conditions of each iterate (`[sweep] average_conditions = true`).
+    pub average_conditions: bool,
 }
 
 impl UnsteadySweep {
@@ -417,7 +420,7 @@ impl UnsteadySweep {
                 Err(CaseError::not_used(
                     key,
                     "with model.aero = \"unsteady\"",
-                    "the keys of the unsteady sweep: model.dof, sweep.free_roll and the sections of `wingrock unsteady`",
+                    "the keys of the unsteady sweep: model.dof, sweep.free_roll, sweep.average_conditions and the sections of `wingrock unsteady`",
                 ))
             } else {
                 Ok(())
@@ -439,16 +442,28 @@ impl UnsteadySweep {
             .ok_or_else(|| CaseError::missing("flight.alpha_deg", "the angles of attack of the sweep, deg"))?;
         let alphas_deg = crate::values::parse_alpha_list("flight.alpha_deg", alpha)?;
         let free_roll = sweep.free_roll.unwrap_or(false);
-        if free_roll {
+        let average_conditions = sweep.average_conditions.unwrap_or(false);
+        let rig = || {
             let mass = doc.mass.as_ref().and_then(|m| m.Ixx);
             let f = doc.flight.as_ref();
-            if mass.is_none() || f.and_then(|f| f.speed).is_none() || f.and_then(|f| f.density).is_none() {
-                return Err(CaseError::missing(
-                    "mass.Ixx, flight.speed and flight.density",
-                    "the free-to-roll rig that sweep.free_roll = true runs",
-                ));
-            }
+            mass.is_some() && f.and_then(|f| f.speed).is_some() && f.and_then(|f| f.density).is_some()
+        };
+        if free_roll && !rig() {
+            return Err(CaseError::missing(
+                "mass.Ixx, flight.speed and flight.density",
+                "the free-to-roll rig that sweep.free_roll = true runs",
+            ));
         }
-        Ok(Some(Self { alphas_deg, free_roll }))
+        if average_conditions && !rig() {
+            return Err(CaseError::missing(
+                "mass.Ixx, flight.speed and flight.density",
+                "the rig whose cycle sweep.average_conditions = true iterates",
+            ));
+        }
+        Ok(Some(Self {
+            alphas_deg,
+            free_roll,
+            average_conditions,
+        }))
     }
 }

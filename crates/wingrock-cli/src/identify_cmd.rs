@@ -1058,15 +1058,23 @@ pub(crate) fn unsteady_sweep(
         }
     };
     let n = us.alphas_deg.len() as u64;
-    observer.set_total(if us.free_roll { 2 * n } else { n });
+    observer.set_total(n * (1 + us.free_roll as u64 + us.average_conditions as u64));
     let identified = identified_rows(path, text, &us.alphas_deg, DEFAULT_K0, out, observer);
-    let (rows, failed) = match identified {
+    let (mut rows, failed) = match identified {
         Ok(r) => r,
         Err(e) => {
             observer.finish();
             return Err(e);
         }
     };
+    if us.average_conditions {
+        let it = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out);
+        observer.advance(n);
+        if let Err(e) = it {
+            observer.finish();
+            return Err(e);
+        }
+    }
     // the theory: the identified table through the ordinary sweep (and a file for a rerun)
     let table = table_case(&raw, &rows, path)?;
     if let Some(dir) = out {
@@ -1096,17 +1104,14 @@ pub(crate) fn unsteady_sweep(
         }
         report.text = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
     }
-    if !us.free_roll {
+    let free = if us.free_roll {
+        let free = free_rolls(path, text, &us.alphas_deg, out, observer);
         observer.finish();
-        if !json && !csv_out {
-            report.text.push_str(&rows_table(&rows));
-            report.text.push_str(&failed_text(&failed));
-        }
-        return Ok(report);
-    }
-    let free = free_rolls(path, text, &us.alphas_deg, out, observer);
-    observer.finish();
-    let free = free?;
+        free?
+    } else {
+        observer.finish();
+        Vec::new()
+    };
     let near = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(1.0);
     // --json prints the point array; results.json holds it under "points"
     let attach = |v: &mut serde_json::Value| -> Result<(), String> {
@@ -1116,9 +1121,23 @@ pub(crate) fn unsteady_sweep(
             if let Some(f) = free.iter().find(|f| near(f.alpha_deg, a)) {
                 obj["free_roll"] = serde_json::to_value(f).map_err(|e| format!("json: {e}"))?;
             }
+            let it = rows
+                .iter()
+                .find(|r| near(r.alpha_deg, a))
+                .and_then(|r| r.average_conditions.as_ref());
+            if let Some(it) = it {
+                obj["average_conditions"] = serde_json::to_value(it).map_err(|e| format!("json: {e}"))?;
+            }
         }
         Ok(())
     };
+    if !us.free_roll && !us.average_conditions {
+        if !json && !csv_out {
+            report.text.push_str(&rows_table(&rows));
+            report.text.push_str(&failed_text(&failed));
+        }
+        return Ok(report);
+    }
     if json {
         let mut v: serde_json::Value = serde_json::from_str(&report.text).map_err(|e| format!("json: {e}"))?;
         attach(&mut v)?;
@@ -1132,12 +1151,19 @@ pub(crate) fn unsteady_sweep(
             let s = serde_json::to_string_pretty(&v).map_err(|e| format!("json: {e}"))? + "\n";
             std::fs::write(&p, s).map_err(|e| format!("cannot write {}: {e}", p.display()))?;
         }
-        write_free_roll(dir, raw.name.as_deref().unwrap_or("unsteady sweep"), &rows, &free)?;
+        if us.free_roll {
+            write_free_roll(dir, raw.name.as_deref().unwrap_or("unsteady sweep"), &rows, &free)?;
+        }
     }
     if !json && !csv_out {
         report.text.push_str(&rows_table(&rows));
+        if us.average_conditions {
+            report.text.push_str(&iterate_table(&rows));
+        }
         report.text.push_str(&failed_text(&failed));
-        report.text.push_str(&free_roll_table(&free));
+        if us.free_roll {
+            report.text.push_str(&free_roll_table(&free));
+        }
     }
     Ok(report)
 }
@@ -1244,7 +1270,7 @@ pub(crate) fn unsteady_shard(
         .collect();
     let mut failed = Vec::new();
     if !owned.is_empty() {
-        let (_, f) = identified_rows(
+        let (mut rows, f) = identified_rows(
             path,
             text,
             &owned,
@@ -1253,6 +1279,9 @@ pub(crate) fn unsteady_shard(
             &wingrock_sweep::Silent,
         )?;
         failed = f;
+        if us.average_conditions {
+            iterate_rows(path, text, &mut rows, DEFAULT_K0, None, Some(&cache_dir))?;
+        }
         if us.free_roll {
             free_rolls(path, text, &owned, Some(&cache_dir), &wingrock_sweep::Silent)?;
         }

@@ -291,6 +291,42 @@ fn identify_at_iterate_stops_with_a_reason_and_reruns_from_the_cache() {
     }
 }
 
+/// `[sweep] average_conditions = true`: every point of an unsteady sweep carries the iteration's
+/// object, with a number only when it converged, the text output has its table, and the key is
+/// refused outside an unsteady sweep.
+#[test]
+fn unsteady_sweep_carries_the_average_conditions_iteration() {
+    let text = SMALL.replace("alpha_deg = 20.0", "alpha_deg = [20.0, 30.0]")
+        + "[model]\naero = \"unsteady\"\n[sweep]\naverage_conditions = true\n";
+    let path = temp_case("unsteady_sweep_average_conditions", &text);
+    let v = run_json(&["sweep", path.to_str().unwrap(), "--json"]);
+    let points = v.as_array().unwrap();
+    assert_eq!(points.len(), 2);
+    for p in points {
+        let it = &p["average_conditions"];
+        let reason = it["end"]["reason"].as_str().unwrap_or_else(|| panic!("{p}"));
+        if reason == "converged" {
+            assert!(it["amplitude_deg"].as_f64().is_some_and(|a| a > 0.0 && a < 75.0), "{p}");
+        } else {
+            assert!(it["amplitude_deg"].is_null() && it["note"].is_string(), "{p}");
+        }
+        assert!(p.get("free_roll").is_none(), "no free roll was asked: {p}");
+    }
+    let out = run(&["sweep", path.to_str().unwrap()]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("average-conditions iteration"));
+    // outside an unsteady sweep the key is an error that names it
+    let table = temp_case(
+        "average_conditions_elsewhere",
+        &(std::fs::read_to_string(fixture("delta80_table_sweep.toml")).unwrap()
+            + "\n[sweep]\naverage_conditions = true\n"),
+    );
+    let bad = run(&["sweep", table.to_str().unwrap()]);
+    assert!(!bad.status.success());
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("sweep.average_conditions"), "{err}");
+}
+
 /// `[model] aero = "unsteady"` in a sweep: the identification, the theory through the ordinary
 /// sweep (its JSON keys are those of any sweep), and with `[sweep] free_roll = true` a
 /// `free_roll` object per α; a rerun reads the identification from the cache and answers the
