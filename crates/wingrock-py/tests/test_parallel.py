@@ -120,17 +120,19 @@ def test_an_unsteady_sweep_reports_an_identification_and_a_free_roll_per_angle()
 
 
 def test_ctrl_c_stops_an_unsteady_sweep_before_its_next_angle():
-    # 60 angles take seconds; SIGINT after 0.3 s must stop the sweep long before the end
+    # SIGINT (what Ctrl-C sends) once two of the 120 units are done, so that the sweep is surely
+    # running whatever the machine's speed: it must stop long before its end
     calls = []
-    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
-    timer.start()
-    try:
-        with pytest.raises(KeyboardInterrupt):
-            wingrock.sweep(unsteady_sweep_case(60), progress=lambda d, t: calls.append((d, t)))
-    finally:
-        timer.cancel()
+
+    def progress(done, total):
+        calls.append((done, total))
+        if done == 2:
+            os.kill(os.getpid(), signal.SIGINT)
+
+    with pytest.raises(KeyboardInterrupt):
+        wingrock.sweep(unsteady_sweep_case(60), progress=progress)
     total = 2 * 60
-    assert not calls or calls[-1][0] < total, f"the sweep ran to its end: {calls[-1]}"
+    assert calls and calls[-1][0] < total, f"the sweep ran to its end: {calls[-1] if calls else None}"
 
 
 @pytest.fixture(scope="module")
