@@ -129,8 +129,14 @@ def test_ctrl_c_stops_an_unsteady_sweep_before_its_next_angle():
         if done == 2:
             os.kill(os.getpid(), signal.SIGINT)
 
-    with pytest.raises(KeyboardInterrupt):
-        wingrock.sweep(unsteady_sweep_case(60), progress=progress)
+    # a process started in the background of a non-interactive shell (as CI may be) inherits
+    # SIGINT ignored, and Python then installs no handler: install Python's own for this test
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            wingrock.sweep(unsteady_sweep_case(60), progress=progress)
+    finally:
+        signal.signal(signal.SIGINT, previous)
     total = 2 * 60
     assert calls and calls[-1][0] < total, f"the sweep ran to its end: {calls[-1] if calls else None}"
 
