@@ -297,7 +297,7 @@ pub fn identify(
                 "invalid --at-iterate = {a}: expected a start amplitude in deg within (0, {cap}] (the design rolls to 1.2 times it)"
             )));
         }
-        iterate_rows(case, &text, &mut rows, k0, start, out_dir)?;
+        iterate_rows(case, &text, &mut rows, k0, start, out_dir, &wingrock_sweep::Silent)?;
     }
     if let Some(dir) = out_dir {
         let p = dir.join("identified.toml");
@@ -390,37 +390,37 @@ fn iterate_rows(
     k0: f64,
     start_deg: Option<f64>,
     out_dir: Option<&Path>,
+    observer: &dyn wingrock_sweep::Progress,
 ) -> Result<(), String> {
     let cache_path = out_dir.map(|d| d.join("identified.json"));
     let stored = read_stored(cache_path.as_deref());
     let opts = iterate_options();
+    // a row whose iteration did not run: why, as `end` = {reason: "not_run"} and the note
+    let empty = |note: String| IterateRow {
+        end: serde_json::json!({"reason": "not_run"}),
+        start_amplitude_deg: None,
+        iterates: Vec::new(),
+        amplitude_deg: None,
+        period_s: None,
+        stable: None,
+        cl_beta: None,
+        cl_p0: None,
+        cl_pbeta: None,
+        cl_pp: None,
+        damping_residual: None,
+        note: Some(note),
+    };
     let done: Vec<Result<(IterateRow, Option<StoredIterate>), String>> = rows
         .par_iter()
         .map(|row| {
-            crate::case::with_case_dir(case, || {
+            if observer.cancelled() {
+                return Ok((empty(CANCELLED.into()), None));
+            }
+            let r = crate::case::with_case_dir(case, || {
                 let (setup, rig) = setup_at(text, row.alpha_deg)?;
-                let empty = |end: IterateEnd, note: String| IterateRow {
-                    end: serde_json::to_value(end).unwrap_or_default(),
-                    start_amplitude_deg: None,
-                    iterates: Vec::new(),
-                    amplitude_deg: None,
-                    period_s: None,
-                    stable: None,
-                    cl_beta: None,
-                    cl_p0: None,
-                    cl_pbeta: None,
-                    cl_pp: None,
-                    damping_residual: None,
-                    note: Some(note),
-                };
                 let c1 = match (&setup.motion, rig) {
                     (Motion::FreeRoll(f), true) => f.c1,
-                    _ => {
-                        return Ok((
-                            empty(IterateEnd::NoCycle, "no iteration: the case has no rig".into()),
-                            None,
-                        ));
-                    }
+                    _ => return Ok((empty("no iteration: the case has no rig".into()), None)),
                 };
                 // the start: the fixed design's first-order cycle, capped at ITERATE_START_CAP_DEG
                 let Some(a0) = start_deg
@@ -428,10 +428,7 @@ fn iterate_rows(
                     .map(f64::to_radians)
                 else {
                     return Ok((
-                        empty(
-                            IterateEnd::NoCycle,
-                            "no iteration: the fixed design finds no cycle to start from".into(),
-                        ),
+                        empty("no iteration: the fixed design finds no cycle to start from".into()),
                         None,
                     ));
                 };
@@ -440,10 +437,7 @@ fn iterate_rows(
                 let k_start = 0.5 * b_ref * (-c1 * row.cl_beta * alpha.sin()).sqrt();
                 if !(k_start.is_finite() && k_start > 0.0) {
                     return Ok((
-                        empty(
-                            IterateEnd::NoRestoringStiffness,
-                            "no iteration: the fixed design's Cl_beta does not restore (no start frequency)".into(),
-                        ),
+                        empty("no iteration: the fixed design's Cl_beta does not restore (no start frequency)".into()),
                         None,
                     ));
                 }
@@ -461,7 +455,7 @@ fn iterate_rows(
                             // a forced roll that fails (a wake blow-up at a large iterate) ends
                             // this α's iteration with the reason, never the others'
                             Err(e) => {
-                                let mut row = empty(IterateEnd::NoCycle, format!("the iteration stopped: {e}"));
+                                let mut row = empty(format!("the iteration stopped: {e}"));
                                 row.end = serde_json::json!({"reason": "error", "message": e.to_string()});
                                 row.start_amplitude_deg = Some(a0.to_degrees());
                                 return Ok((row, None));
@@ -519,7 +513,9 @@ fn iterate_rows(
                     note,
                 };
                 Ok((out, fresh.then_some(StoredIterate { key, result })))
-            })
+            });
+            observer.advance(1);
+            r
         })
         .collect();
     let mut fresh = Vec::new();
@@ -957,6 +953,23 @@ struct FreeRollRow {
     reason: Option<String>,
 }
 
+impl FreeRollRow {
+    /// The row of a free roll at `alpha_deg` that produced nothing (yet): status "error".
+    fn error(alpha_deg: f64, reason: Option<String>) -> Self {
+        Self {
+            alpha_deg,
+            status: "error".into(),
+            amplitude_deg: None,
+            period_s: None,
+            last_cycle_amplitude_deg: None,
+            last_cycle_period_s: None,
+            last_cycle_growth: None,
+            time: 0.0,
+            reason,
+        }
+    }
+}
+
 /// One cached free roll: its key (the built lattice and wake options, the motion with the rig's
 /// inertia, release angle and budget, and the program version) and its row. A run that stopped
 /// on a wake blow-up is cached too (it is deterministic); a case that did not parse is not.
@@ -986,17 +999,7 @@ fn free_roll_one(
     alpha_deg: f64,
     cache: &[StoredFreeRoll],
 ) -> (FreeRollRow, Option<StoredFreeRoll>) {
-    let mut row = FreeRollRow {
-        alpha_deg,
-        status: "error".into(),
-        amplitude_deg: None,
-        period_s: None,
-        last_cycle_amplitude_deg: None,
-        last_cycle_period_s: None,
-        last_cycle_growth: None,
-        time: 0.0,
-        reason: None,
-    };
+    let mut row = FreeRollRow::error(alpha_deg, None);
     let setup = match crate::case::with_case_dir(case, || parse(text, Some("free-roll"), Some(alpha_deg))) {
         Ok(s) => s,
         Err(e) => {
@@ -1068,9 +1071,7 @@ pub(crate) fn unsteady_sweep(
         }
     };
     if us.average_conditions {
-        let it = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out);
-        observer.advance(n);
-        if let Err(e) = it {
+        if let Err(e) = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out, observer) {
             observer.finish();
             return Err(e);
         }
@@ -1183,18 +1184,7 @@ fn free_rolls(
         .par_iter()
         .map(|&a| {
             if observer.cancelled() {
-                let row = FreeRollRow {
-                    alpha_deg: a,
-                    status: "error".into(),
-                    amplitude_deg: None,
-                    period_s: None,
-                    last_cycle_amplitude_deg: None,
-                    last_cycle_period_s: None,
-                    last_cycle_growth: None,
-                    time: 0.0,
-                    reason: Some(CANCELLED.into()),
-                };
-                return (row, None);
+                return (FreeRollRow::error(a, Some(CANCELLED.into())), None);
             }
             let r = free_roll_one(path, text, a, &stored.free_roll);
             observer.advance(1);
@@ -1280,7 +1270,15 @@ pub(crate) fn unsteady_shard(
         )?;
         failed = f;
         if us.average_conditions {
-            iterate_rows(path, text, &mut rows, DEFAULT_K0, None, Some(&cache_dir))?;
+            iterate_rows(
+                path,
+                text,
+                &mut rows,
+                DEFAULT_K0,
+                None,
+                Some(&cache_dir),
+                &wingrock_sweep::Silent,
+            )?;
         }
         if us.free_roll {
             free_rolls(path, text, &owned, Some(&cache_dir), &wingrock_sweep::Silent)?;

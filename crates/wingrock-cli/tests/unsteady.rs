@@ -253,7 +253,12 @@ fn identify_at_iterate_stops_with_a_reason_and_reruns_from_the_cache() {
                 assert!(((a_next - a_i) / a_i).abs() < 0.01, "{it}");
                 assert_eq!(a, a_next, "the cycle is the last iterate's Eq. 9 root");
             }
-            "no_cycle" | "no_restoring_stiffness" | "amplitude_beyond_limit" | "max_iterations" | "error" => {
+            "no_cycle"
+            | "no_restoring_stiffness"
+            | "amplitude_beyond_limit"
+            | "max_iterations"
+            | "error"
+            | "not_run" => {
                 assert!(it["amplitude_deg"].is_null() && it["period_s"].is_null(), "{it}");
                 assert!(it["note"].as_str().is_some(), "{it}");
             }

@@ -445,15 +445,25 @@ fn run_interruptible<T: Send>(
     f: impl FnOnce(&CaseSource) -> Result<T, Failure> + Send,
 ) -> PyResult<T> {
     let poll = std::time::Duration::from_millis(20);
+    // the worker wakes this thread when it is done, so a short call returns at once
+    let done = AtomicBool::new(false);
+    let caller = std::thread::current();
     let (result, source) = std::thread::scope(|scope| -> PyResult<_> {
-        let worker = scope.spawn(move || (f(&source), source));
-        while !worker.is_finished() {
-            py.detach(|| std::thread::sleep(poll));
+        let worker = scope.spawn(|| {
+            let r = (f(&source), source);
+            done.store(true, Ordering::Release);
+            caller.unpark();
+            r
+        });
+        // `done`, or a worker that ended without setting it (a panic, reported by `join`)
+        let finished = || done.load(Ordering::Acquire) || worker.is_finished();
+        while !finished() {
+            py.detach(|| std::thread::park_timeout(poll));
             if let Err(e) = py.check_signals() {
                 cancel.store(true, Ordering::Relaxed);
                 py.detach(|| {
-                    while !worker.is_finished() {
-                        std::thread::sleep(poll);
+                    while !finished() {
+                        std::thread::park_timeout(poll);
                     }
                 });
                 return Err(e);

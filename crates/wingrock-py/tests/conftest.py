@@ -14,6 +14,32 @@ REPO = pathlib.Path(__file__).resolve().parents[3]
 FIXTURES = REPO / "fixtures"
 
 
+def small_delta(alphas, extra=""):
+    """A small, fast unsteady case of the 80-deg delta on the fixtures' rig (2 x 2 panels, coarse
+    steps, a short wake): `alphas` the angles of attack in deg, `extra` TOML appended (keys of
+    `[unsteady]` first, then other tables)."""
+    listed = ", ".join(str(float(a)) for a in alphas)
+    return f"""name = "small delta"
+[geometry]
+planform = "delta"
+sweep_deg = 80.0
+root_chord = 1.0
+moment_ref_x = 0.6
+[lattice]
+n_span = 2
+n_chord = 2
+[mass]
+Ixx = 2.7e-4
+[flight]
+speed = 50.0
+density = 0.002377
+alpha_deg = [{listed}]
+[unsteady]
+time_step = 0.25
+wake_length = 1.0
+{extra}"""
+
+
 def cli_binary() -> pathlib.Path:
     """The `wingrock` binary: $WINGROCK_BIN (scripts/test-all sets it), else the release build."""
     path = pathlib.Path(os.environ.get("WINGROCK_BIN", REPO / "target" / "release" / "wingrock"))

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import wingrock
-from conftest import FIXTURES, cli_json, same
+from conftest import FIXTURES, cli_json, same, small_delta
 
 # The fixtures `predict` and `simulate` read (derivative sets and the literature polynomial).
 ROLL_FIXTURES = [
@@ -154,25 +154,7 @@ def test_docstrings_and_stubs_are_installed():
         assert name in stubs, name
 
 
-SMALL_IDENTIFY = """name = "small delta"
-[geometry]
-planform = "delta"
-sweep_deg = 80.0
-root_chord = 1.0
-moment_ref_x = 0.6
-[lattice]
-n_span = 2
-n_chord = 2
-[mass]
-Ixx = 2.7e-4
-[flight]
-speed = 50.0
-density = 0.002377
-alpha_deg = [20.0, 30.0]
-[unsteady]
-time_step = 0.25
-wake_length = 1.0
-"""
+SMALL_IDENTIFY = small_delta([20.0, 30.0])
 
 
 def test_identify_is_the_cli_json_and_reads_its_cache(tmp_path):
@@ -209,7 +191,7 @@ def test_identify_at_iterate_is_the_cli_json(tmp_path):
     it = py[0]["average_conditions"]
     assert it["start_amplitude_deg"] == 20.0
     assert it["end"]["reason"] in {"converged", "no_cycle", "no_restoring_stiffness",
-                                   "amplitude_beyond_limit", "max_iterations", "error"}
+                                   "amplitude_beyond_limit", "max_iterations", "error", "not_run"}
     # False is no iteration, as without the keyword
     assert "average_conditions" not in wingrock.identify(path, alpha_deg=20.0, reduced_frequency=0.1,
                                                          at_iterate=False)[0]

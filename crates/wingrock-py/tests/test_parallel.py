@@ -8,7 +8,7 @@ import time
 import pytest
 
 import wingrock
-from conftest import FIXTURES, same
+from conftest import FIXTURES, same, small_delta
 
 TABLE = FIXTURES / "delta80_table_sweep.toml"
 
@@ -81,33 +81,12 @@ def test_callbacks_come_from_worker_threads_holding_the_gil():
 
 
 def unsteady_sweep_case(n):
-    """A small unsteady sweep (2 x 2 panels, coarse steps): `n` angles, each an identification
-    and a free roll of a fraction of a second."""
-    alphas = ", ".join(str(20.0 + 0.5 * i) for i in range(n))
-    return f"""name = "small delta"
-[geometry]
-planform = "delta"
-sweep_deg = 80.0
-root_chord = 1.0
-moment_ref_x = 0.6
-[lattice]
-n_span = 2
-n_chord = 2
-[mass]
-Ixx = 2.7e-4
-[flight]
-speed = 50.0
-density = 0.002377
-alpha_deg = [{alphas}]
-[unsteady]
-time_step = 0.25
-wake_length = 1.0
-max_time = 40.0
-[model]
-aero = "unsteady"
-[sweep]
-free_roll = true
-"""
+    """A small unsteady sweep: `n` angles, each an identification and a free roll of a fraction
+    of a second."""
+    return small_delta(
+        [20.0 + 0.5 * i for i in range(n)],
+        'max_time = 40.0\n[model]\naero = "unsteady"\n[sweep]\nfree_roll = true\n',
+    )
 
 
 def test_an_unsteady_sweep_reports_an_identification_and_a_free_roll_per_angle():

@@ -27,6 +27,34 @@ fn apex() -> Apex {
     }
 }
 
+/// The fixtures' representative free-to-roll rig for `ul`'s wing: I_xx = 2.7e-4 slug ft² scaled
+/// by the span cubed (from the 80° delta's 0.35265 ft), 50 ft/s, sea level, c_r = 1 ft.
+fn fixtures_rig(ul: &UnsteadyLattice) -> Result<RollInertia, Box<dyn std::error::Error>> {
+    let (s_ref, b_ref, _) = ul.lattice().reference();
+    let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
+    Ok(RollInertia::from_dimensional(
+        0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0,
+    )?)
+}
+
+/// The lattice of the unsteady sweep fixtures (`N` × `N` uniform, `SWEEP` deg delta, `ALPHA`
+/// deg, default 12.5; `DT` 0.0625, `WL` 3, `CF` 0.5, `APEX`) on [`fixtures_rig`].
+fn sweep_lattice_on_rig() -> Result<(UnsteadyLattice, RollInertia), Box<dyn std::error::Error>> {
+    let n = env("N", 8.0) as usize;
+    let g = delta_wing(env("SWEEP", 80.0).to_radians())?;
+    let spec = LatticeSpec::new(n, n, Spacing::Uniform);
+    let opts = UnsteadyOptions {
+        time_step: env("DT", 0.0625),
+        wake_length: env("WL", 3.0),
+        core_fraction: env("CF", 0.5),
+        apex: apex(),
+        ..Default::default()
+    };
+    let ul = UnsteadyLattice::new(&g, &spec, env("ALPHA", 12.5).to_radians(), opts)?;
+    let inertia = fixtures_rig(&ul)?;
+    Ok((ul, inertia))
+}
+
 /// A number from the environment variable `k`, or `d`.
 fn env(k: &str, d: f64) -> f64 {
     std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d)
@@ -175,9 +203,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
-            let (s_ref, b_ref, _) = ul.lattice().reference();
-            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
-            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let inertia = fixtures_rig(&ul)?;
             let mut fr = FreeRoll::new(env("PHI0", 5.0).to_radians(), inertia);
             fr.max_time = env("TMAX", 1500.0);
             let t0 = Instant::now();
@@ -280,22 +306,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "envelope" => {
             // the free-roll cycle bracketed by the envelopes of a few releases (docs/unsteady.md):
             // RELEASES (deg, comma separated), TMAX c_r/V each, SKIP peaks left out
-            let n = env("N", 8.0) as usize;
-            let sweep = env("SWEEP", 80.0);
-            let g = delta_wing(sweep.to_radians())?;
-            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
-            let a = env("ALPHA", 12.5).to_radians();
-            let opts = UnsteadyOptions {
-                time_step: env("DT", 0.0625),
-                wake_length: env("WL", 3.0),
-                core_fraction: env("CF", 0.5),
-                apex: apex(),
-                ..Default::default()
-            };
-            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
-            let (s_ref, b_ref, _) = ul.lattice().reference();
-            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
-            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let (ul, inertia) = sweep_lattice_on_rig()?;
             let releases: Vec<f64> = std::env::var("RELEASES")
                 .unwrap_or_else(|_| "10.5,11.3,12".into())
                 .split(',')
@@ -331,22 +342,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             // the outer iteration at the average dynamic conditions (docs/unsteady.md): from
             // START_AMP (deg) and START_K, the rig of the fixtures (C1 from Ixx 2.7e-4 slug ft²
             // scaled by span cubed, 50 ft/s, sea level)
-            let n = env("N", 8.0) as usize;
-            let sweep = env("SWEEP", 80.0);
-            let g = delta_wing(sweep.to_radians())?;
-            let spec = LatticeSpec::new(n, n, Spacing::Uniform);
-            let a = env("ALPHA", 12.5).to_radians();
-            let opts = UnsteadyOptions {
-                time_step: env("DT", 0.0625),
-                wake_length: env("WL", 3.0),
-                core_fraction: env("CF", 0.5),
-                apex: apex(),
-                ..Default::default()
-            };
-            let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
-            let (s_ref, b_ref, _) = ul.lattice().reference();
-            let ixx = 2.7e-4 * (b_ref / 0.35265f64).powi(3);
-            let inertia = RollInertia::from_dimensional(0.002377, 50.0, ixx, 0.0, s_ref, b_ref, 1.0)?;
+            let (ul, inertia) = sweep_lattice_on_rig()?;
             let it = IterateOptions {
                 spread: env("SPREAD", 0.2),
                 tolerance: env("TOL", 0.01),
