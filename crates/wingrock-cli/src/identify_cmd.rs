@@ -1070,11 +1070,11 @@ pub(crate) fn unsteady_sweep(
             return Err(e);
         }
     };
-    if us.average_conditions {
-        if let Err(e) = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out, observer) {
-            observer.finish();
-            return Err(e);
-        }
+    if us.average_conditions
+        && let Err(e) = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out, observer)
+    {
+        observer.finish();
+        return Err(e);
     }
     // the theory: the identified table through the ordinary sweep (and a file for a rerun)
     let table = table_case(&raw, &rows, path)?;
