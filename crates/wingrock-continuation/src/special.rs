@@ -391,3 +391,87 @@ pub fn diagram_piecewise<F: Family + ?Sized>(
     }
     Ok(finish(family, range, branches, special, failed))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::branch::{BranchPoint, BranchStart};
+
+    /// A branch of nine points at λ = 0, 0.125, …, 1 whose multipliers are the given functions of
+    /// λ (and whose amplitude rises with λ, so the branch never turns).
+    fn branch(multipliers: impl Fn(f64) -> Vec<(f64, f64)>) -> Branch {
+        let points: Vec<BranchPoint> = (0..9)
+            .map(|i| {
+                let l = i as f64 / 8.0;
+                let m = multipliers(l);
+                BranchPoint {
+                    parameter: l,
+                    amplitude: 0.1 + 0.2 * l,
+                    amplitude_peak: 0.1 + 0.2 * l,
+                    period: 1.0,
+                    stable: m.iter().all(|x| x.0.hypot(x.1) < 1.0),
+                    multipliers: m,
+                    section: vec![0.1 + 0.2 * l],
+                    iterations: 1,
+                }
+            })
+            .collect();
+        Branch {
+            start: BranchStart::CycleForward,
+            parameter_slope: vec![1.0; points.len()],
+            points,
+            end: BranchEnd::AmplitudeOverLimit {
+                parameter: 1.0,
+                amplitude: 0.3,
+            },
+        }
+    }
+
+    // The multiplier tests are linear in λ below, so linear interpolation between the bracketing
+    // points is exact: the only error is round-off (1e-12 is ~1e4 ulp of the unit parameter).
+    const EXACT: f64 = 1e-12;
+
+    #[test]
+    fn a_real_multiplier_through_minus_one_is_a_period_doubling_where_it_crosses() {
+        // μ = −0.45 − λ, through −1 at λ = 0.55, between the points at 0.5 and 0.625
+        let b = branch(|l| vec![(-0.45 - l, 0.0), (0.2, 0.0)]);
+        let sp = branch_special_points(&b, 3);
+        assert_eq!(sp.len(), 1, "{sp:?}");
+        assert_eq!(sp[0].kind, SpecialKind::PeriodDoubling);
+        assert!((sp[0].parameter - 0.55).abs() < EXACT, "{}", sp[0].parameter);
+        assert!((sp[0].amplitude - (0.1 + 0.2 * 0.55)).abs() < EXACT);
+        assert_eq!(sp[0].branch, Some(3));
+    }
+
+    #[test]
+    fn a_complex_pair_through_the_unit_circle_is_a_torus_where_its_modulus_crosses_one() {
+        // |μ| = 0.7 + 0.5 λ at argument 1 rad, through 1 at λ = 0.6; a real multiplier stays inside
+        let b = branch(|l| {
+            let r = 0.7 + 0.5 * l;
+            vec![
+                (r * 1f64.cos(), r * 1f64.sin()),
+                (r * 1f64.cos(), -r * 1f64.sin()),
+                (0.3, 0.0),
+            ]
+        });
+        let sp = branch_special_points(&b, 0);
+        assert_eq!(sp.len(), 1, "{sp:?}");
+        assert_eq!(sp[0].kind, SpecialKind::Torus);
+        assert!((sp[0].parameter - 0.6).abs() < EXACT, "{}", sp[0].parameter);
+    }
+
+    #[test]
+    fn a_real_multiplier_through_plus_one_without_a_turn_is_reported_as_a_fold() {
+        let b = branch(|l| vec![(0.35 + l, 0.0)]);
+        let sp = branch_special_points(&b, 0);
+        assert_eq!(sp.len(), 1, "{sp:?}");
+        assert_eq!(sp[0].kind, SpecialKind::Fold);
+        assert!((sp[0].parameter - 0.65).abs() < EXACT, "{}", sp[0].parameter);
+    }
+
+    #[test]
+    fn multipliers_that_stay_inside_give_no_special_point() {
+        let b = branch(|l| vec![(-0.9 + 0.1 * l, 0.0), (0.5 * l, 0.4), (0.5 * l, -0.4)]);
+        assert!(branch_special_points(&b, 0).is_empty());
+    }
+}
