@@ -11,8 +11,8 @@ use std::path::Path;
 use wingrock_case::{PredictCase, num};
 use wingrock_continuation::{
     BranchEnd, BranchStart, CaseFamily, ContinuationError, ContinuationOptions, CycleStart, Diagram, Family,
-    FirstOrderMethod, LiteratureCoefficient, LiteraturePolynomialFamily, Parameter, ParameterRange, SpecialKind,
-    TabulatedAlphaFamily, diagram, diagram_piecewise,
+    FirstOrderBranch, FirstOrderCycle, FirstOrderMethod, LiteratureCoefficient, LiteraturePolynomialFamily,
+    ModelAlphaFamily, Parameter, ParameterRange, SpecialKind, TabulatedAlphaFamily, diagram, diagram_piecewise,
 };
 use wingrock_dynamics::{Case, Kinematics};
 use wingrock_solver::{Dof, Method, Outcome, PredictOptions, predict, predict_roll};
@@ -251,6 +251,7 @@ fn method_name(m: FirstOrderMethod) -> &'static str {
         FirstOrderMethod::Averaging => "first_order_averaging",
         FirstOrderMethod::Paper => "paper_eqs_19_22",
         FirstOrderMethod::HarmonicBalance => "hb1",
+        FirstOrderMethod::OuterIteration => "outer_iteration",
     }
 }
 
@@ -343,6 +344,7 @@ fn svg(d: &Diagram, u: &Units, case_name: &str) -> Result<String, String> {
             FirstOrderMethod::Averaging => "first-order averaging (Eq. 9)",
             FirstOrderMethod::Paper => "paper Eqs. 19-22",
             FirstOrderMethod::HarmonicBalance => "HB1",
+            FirstOrderMethod::OuterIteration => "paper's outer iteration",
         };
         let pts: Vec<(f64, f64)> = f
             .points
@@ -470,6 +472,20 @@ pub fn continue_cmd(
     if let Ok(wingrock_case::RollCase::Polynomial(_)) = wingrock_case::RollCase::parse(&text, "continue", "continue") {
         return continue_polynomial(path, parameter, from, to, out, json);
     }
+    if let Ok(sc) = wingrock_case::SweepCase::parse(&text, "continue")
+        && sc.aero == wingrock_case::AeroKind::Geometry
+        && !wingrock_case::CaseDocument::parse(&text).is_ok_and(|d| d.sections().contains(&"[unsteady]"))
+    {
+        return continue_geometry(path, &sc, parameter, from, to, out, json);
+    }
+    let unsteady_case = wingrock_case::CaseDocument::parse(&text).is_ok_and(|d| d.sections().contains(&"[unsteady]"));
+    if unsteady_case || matches!(wingrock_case::UnsteadySweep::detect(&text), Ok(Some(_))) {
+        return Err(format!(
+            "{}: an unsteady-lattice case continues through its identified derivatives: `wingrock identify {} --out DIR` writes DIR/identified.toml, a table against alpha that `wingrock continue` takes",
+            path.display(),
+            path.display()
+        ));
+    }
     let lc = load(path)?;
     let (p, deg) = parse_parameter(parameter)?;
     let units = Units {
@@ -589,6 +605,131 @@ fn report(
         write("bifurcation.svg", &svg(d, units, name)?)?;
     }
     Ok(if json { json_text } else { table(d, units, name) })
+}
+
+/// `wingrock continue` of a `[geometry]` sweep case in α ([`ModelAlphaFamily`]): the planform's
+/// vortex-lattice model (as the sweep builds it, for its first configuration and flight) in its
+/// own quasi-steady 1-DOF roll equation, no derivative set in between. Default range: the case's
+/// α list. Starts: the Hopf points, and every cycle the sweep's outer iteration converges to
+/// in the range (the paper's theory, docs/theory.md §3), shot on the exact equation.
+fn continue_geometry(
+    path: &Path,
+    sc: &wingrock_case::SweepCase,
+    parameter: &str,
+    from: Option<f64>,
+    to: Option<f64>,
+    out: Option<&Path>,
+    json: bool,
+) -> Result<String, String> {
+    let at = |e: &dyn std::fmt::Display| format!("{}: {e}", path.display());
+    let (p, deg) = parse_parameter(parameter)?;
+    if p != Parameter::Alpha {
+        return Err(format!(
+            "{}: invalid --parameter {parameter}: expected alpha_deg for a [geometry] case (its derivatives come from the lattice at each alpha)",
+            path.display()
+        ));
+    }
+    let spec = &sc.spec;
+    if spec.options.outer.dof != Dof::One {
+        return Err(format!(
+            "{}: invalid model.dof = 3: expected 1 for the continuation of a [geometry] case (the quasi-steady roll equation of the lattice is 1-DOF)",
+            path.display()
+        ));
+    }
+    let (Some(conf), Some(fl)) = (spec.configurations.first(), spec.flights.first()) else {
+        return Err(format!("{}: no configuration or flight to continue", path.display()));
+    };
+    if spec.configurations.len() > 1 || spec.flights.len() > 1 {
+        eprintln!(
+            "note: {} has {} configurations and {} flights; the first of each is continued",
+            path.display(),
+            spec.configurations.len(),
+            spec.flights.len()
+        );
+    }
+    let (lo_deg, hi_deg) = sc
+        .alphas_deg
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    // one angle in the file: the α default of every case (1° to 60°)
+    let (dlo, dhi) = if hi_deg > lo_deg { (lo_deg, hi_deg) } else { (1.0, 60.0) };
+    let lo = from.unwrap_or(dlo).to_radians();
+    let hi = to.unwrap_or(dhi).to_radians();
+    let range = ParameterRange::new(lo, hi).map_err(|e| format!("--from/--to: {e}"))?;
+    let model = conf.aero.build().map_err(|e| at(&e))?;
+    let base_alpha = sc.alphas_deg.first().copied().unwrap_or(lo_deg).to_radians();
+    let family = ModelAlphaFamily::new(&*model, fl.at(base_alpha), conf.mass, spec.options.outer.kinematics)
+        .map_err(|e| at(&e))?;
+    // the theory's cycles start branches: cheap (the sweep of a planform takes well under a second)
+    let result = wingrock_sweep::run(spec, &wingrock_sweep::Silent).map_err(|e| at(&e))?;
+    let starts: Vec<CycleStart> = result
+        .points
+        .iter()
+        .filter(|q| q.configuration == 0 && q.flight == 0 && range.lo <= q.alpha && q.alpha <= range.hi)
+        .filter_map(|q| {
+            q.cycle().map(|c| CycleStart {
+                parameter: q.alpha,
+                amplitude_guess: c.amplitude,
+            })
+        })
+        .collect();
+    let mut d = diagram(&family, &range, &starts, &ContinuationOptions::default()).map_err(|e| at(&e))?;
+    let theory: Vec<FirstOrderCycle> = result
+        .points
+        .iter()
+        .filter(|q| q.configuration == 0 && q.flight == 0 && range.lo <= q.alpha && q.alpha <= range.hi)
+        .filter_map(|q| {
+            q.cycle().map(|c| FirstOrderCycle {
+                parameter: q.alpha,
+                amplitude: c.amplitude,
+                period: c.period,
+                stable: c.stable,
+            })
+        })
+        .collect();
+    if !theory.is_empty() {
+        d.first_order.push(FirstOrderBranch {
+            method: FirstOrderMethod::OuterIteration,
+            points: theory,
+        });
+    }
+    let units = Units {
+        name: parameter.to_string(),
+        deg,
+    };
+    if d.branches.is_empty() {
+        // say what the lattice gives instead: the trim's growth rate over the Hopf search's
+        // samples (docs/continuation.md), and where it has no oscillatory pair at all
+        let n = 121;
+        let growth: Vec<(f64, Option<f64>)> = (0..n)
+            .map(|i| range.lo + (range.hi - range.lo) * i as f64 / (n - 1) as f64)
+            .map(|a| (a, family.linear_growth(a).ok().flatten()))
+            .collect();
+        let worst = growth
+            .iter()
+            .filter_map(|&(a, g)| g.map(|g| (a, g)))
+            .max_by(|x, y| x.1.total_cmp(&y.1));
+        let divergent = growth.iter().filter(|x| x.1.is_none()).count();
+        let least = worst.map_or(String::new(), |(a, g)| {
+            format!(
+                "; the trim's least damped oscillatory growth rate is {} 1/s, at alpha = {} deg",
+                num(g),
+                num((a.to_degrees() * 1e9).round() / 1e9)
+            )
+        });
+        let split = if divergent > 0 {
+            format!("; at {divergent} of {n} sampled angles the trim has no oscillatory pair (no restoring C_l_beta)")
+        } else {
+            String::new()
+        };
+        return Err(format!(
+            "{}: no branch in alpha_deg from {} to {}: no Hopf crossing of the lattice's quasi-steady roll and no cycle from the sweep{least}{split}",
+            path.display(),
+            num(from.unwrap_or(dlo)),
+            num(to.unwrap_or(dhi)),
+        ));
+    }
+    report(path, &d, &units, &range, &sc.name, out, json)
 }
 
 /// `wingrock continue` of a `[polynomial]` case (the literature's

@@ -171,7 +171,14 @@ fn a_derivative_table_continues_in_alpha_through_its_nodes() {
         assert!(err.contains(want), "{a:?}: {err}");
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     }
-    // a planform is refused with the reason
+}
+
+/// A `[geometry]` case continues in α through the lattice's own quasi-steady roll equation. The
+/// steady lattice with vortex lift damps the 80° delta's roll at every α (docs/validation.md,
+/// the steady model's negative result): no Hopf crossing and no cycle, which the error says
+/// with the trim's least damped growth rate. An unsteady case is pointed to `identify`.
+#[test]
+fn a_planform_continues_through_its_lattice_and_says_why_there_is_no_branch() {
     let o = run(&[
         "continue",
         fixture("delta80_sweep.toml").to_str().unwrap(),
@@ -180,7 +187,36 @@ fn a_derivative_table_continues_in_alpha_through_its_nodes() {
     ]);
     assert!(!o.status.success());
     let err = String::from_utf8(o.stderr).unwrap();
-    assert!(err.contains("derivatives"), "{err}");
+    assert!(
+        err.contains("no Hopf crossing of the lattice's quasi-steady roll"),
+        "{err}"
+    );
+    assert!(err.contains("least damped oscillatory growth rate is -"), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let planform = fixture("delta80_sweep.toml");
+    for (args, want) in [
+        (vec!["--parameter", "Cl_p0"], "expected alpha_deg for a [geometry] case"),
+        (
+            vec!["--parameter", "alpha_deg", "--from", "30", "--to", "20"],
+            "--from/--to",
+        ),
+    ] {
+        let mut a = vec!["continue", planform.to_str().unwrap()];
+        a.extend(args.iter().copied());
+        let o = run(&a);
+        assert!(!o.status.success(), "{a:?}");
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert!(err.contains(want), "{a:?}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
+    for f in ["delta80_unsteady.toml", "delta80_unsteady_sweep.toml"] {
+        let path = fixture(f);
+        let o = run(&["continue", path.to_str().unwrap(), "--parameter", "alpha_deg"]);
+        assert!(!o.status.success());
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert!(err.contains("wingrock identify"), "{f}: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    }
 }
 
 /// The literature polynomial of `nayfeh1989_delta80_alpha25.toml` continued in its own a2:

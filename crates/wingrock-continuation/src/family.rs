@@ -11,12 +11,14 @@ use crate::parameter::Parameter;
 use serde::Serialize;
 use wingrock_asymptotic::{CycleStability, averaging};
 use wingrock_dynamics::{
-    Case, Derivatives, Eq5Roll, Kinematics, PeriodicOrbit, PolynomialRoll, SectionMap, ThreeDof, periodic_orbit_3dof,
-    periodic_orbit_3dof_at, periodic_orbit_roll, periodic_orbit_roll_at, section_coordinates_3dof, section_map_3dof,
-    section_map_roll,
+    Case, Derivatives, Eq5Roll, FlightCondition, Kinematics, MassProperties, PeriodicOrbit, PolynomialRoll, SectionMap,
+    ThreeDof, periodic_orbit_3dof, periodic_orbit_3dof_at, periodic_orbit_roll, periodic_orbit_roll_at,
+    section_coordinates_3dof, section_map_3dof, section_map_roll,
 };
+use wingrock_model::AerodynamicModel;
 use wingrock_solver::{
-    Dof, LinearStability, Method, Outcome, PredictOptions, linear_stability_3dof, linear_stability_roll, predict,
+    Dof, LinearStability, Method, Outcome, PredictOptions, QuasiSteadyRoll, linear_stability_3dof,
+    linear_stability_roll, predict,
 };
 
 /// The first-order method behind a [`FirstOrderCycle`].
@@ -30,6 +32,9 @@ pub enum FirstOrderMethod {
     Paper,
     /// The consistent first-harmonic balance HB1 (docs/theory.md §2.5), every root.
     HarmonicBalance,
+    /// The paper's outer aero–dynamics iteration at the average dynamic conditions
+    /// (docs/theory.md §3) of a planform's sweep: its converged cycle at each swept α.
+    OuterIteration,
 }
 
 /// One first-order limit cycle at one parameter value.
@@ -308,6 +313,94 @@ impl<F: Fn(f64) -> Result<Derivatives, ContinuationError> + Sync> Family for Tab
     }
     fn first_order(&self, lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {
         self.at(lambda).map(|f| f.first_order(lambda)).unwrap_or_default()
+    }
+}
+
+/// An aerodynamic model (a planform's vortex lattice with vortex lift, or any other
+/// [`AerodynamicModel`]) continued in α through its own quasi-steady roll equation
+/// ([`QuasiSteadyRoll`]): at each α the 1-DOF free-to-roll motion is
+/// $\ddot\varphi = \bar q S b\,C_l(\alpha, \beta(\varphi), \bar p)/I_{xx}$ with the model's own
+/// $C_l$, so the branch needs no derivative set and no averaging. The first-order branch drawn
+/// alongside is the paper's outer iteration on the same model, which the caller supplies
+/// ([`Family::first_order`] here gives none; see there).
+pub struct ModelAlphaFamily<'a, M: ?Sized> {
+    model: &'a M,
+    flight: FlightCondition,
+    mass: MassProperties,
+    kinematics: Kinematics,
+}
+
+impl<'a, M: AerodynamicModel + ?Sized> ModelAlphaFamily<'a, M> {
+    /// The family of `model` with the speed and density of `flight` (its `alpha_s` is the base
+    /// value) and the roll inertia of `mass`; the inputs are checked here, once.
+    pub fn new(
+        model: &'a M,
+        flight: FlightCondition,
+        mass: MassProperties,
+        kinematics: Kinematics,
+    ) -> Result<Self, ContinuationError> {
+        QuasiSteadyRoll::new(model, &flight, &mass, kinematics)?;
+        Ok(Self {
+            model,
+            flight,
+            mass,
+            kinematics,
+        })
+    }
+
+    /// The roll equation at `alpha` (rad).
+    pub fn roll(&self, alpha: f64) -> Result<QuasiSteadyRoll<'a, M>, ContinuationError> {
+        let flight = FlightCondition {
+            alpha_s: alpha,
+            ..self.flight
+        };
+        Ok(QuasiSteadyRoll::new(self.model, &flight, &self.mass, self.kinematics)?)
+    }
+}
+
+impl<M: AerodynamicModel + ?Sized> Family for ModelAlphaFamily<'_, M> {
+    fn parameter_name(&self) -> &'static str {
+        Parameter::Alpha.key()
+    }
+    fn base_value(&self) -> f64 {
+        self.flight.alpha_s
+    }
+    fn section(&self) -> (usize, usize) {
+        (1, 0)
+    }
+    fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
+        Ok(section_map_roll(
+            &self.roll(lambda)?,
+            u.first().copied().unwrap_or(f64::NAN),
+        )?)
+    }
+    fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(periodic_orbit_roll_at(
+            &self.roll(lambda)?,
+            u.first().copied().unwrap_or(f64::NAN),
+        )?)
+    }
+    fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError> {
+        Ok(periodic_orbit_roll(&self.roll(lambda)?, amplitude_guess)?)
+    }
+    fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
+        vec![orbit.initial_state[0]]
+    }
+    fn small_orbit_guess(&self, _lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
+        Ok(vec![amplitude])
+    }
+    fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
+        // the trim of a symmetric wing is φ = 0; an asymmetric one is found from there
+        let (_, s) = linear_stability_roll(&self.roll(lambda)?, 0.0)?;
+        Ok(oscillatory_growth(&s))
+    }
+    /// None: the quadrature averaging of this equation costs about 0.8 s per α on the default
+    /// 40 × 24 lattice (some 10⁵ model evaluations at 9 µs), two minutes for a diagram's 121
+    /// samples. The first-order theory of a planform is the paper's outer iteration at the
+    /// average dynamic conditions (docs/theory.md §3), which `wingrock continue` draws beside the
+    /// branch from the sweep's own results ([`FirstOrderMethod::OuterIteration`]).
+    fn first_order(&self, _lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {
+        Vec::new()
     }
 }
 

@@ -9,8 +9,10 @@
 //!
 //! * [`parameter`]: the [`Parameter`] of a derivative-set case (α, V, ρ, inertias, any
 //!   derivative);
-//! * [`family`]: the [`Family`] trait and its two implementations, [`CaseFamily`] (1-DOF Eq. 5
-//!   or 3-DOF Eqs. 12–14) and [`PolynomialFamily`];
+//! * [`family`]: the [`Family`] trait and its implementations: [`CaseFamily`] (1-DOF Eq. 5
+//!   or 3-DOF Eqs. 12–14), [`TabulatedAlphaFamily`] (a derivative table against α),
+//!   [`ModelAlphaFamily`] (any aerodynamic model, a planform's lattice for one, through its own
+//!   quasi-steady roll equation), [`PolynomialFamily`] and [`LiteraturePolynomialFamily`];
 //! * [`branch`]: the predictor–corrector ([`continue_from_hopf`], [`continue_from_cycle`]),
 //!   the [`Branch`] with its typed [`BranchEnd`], and [`hopf_points`];
 //! * [`special`]: fold, period-doubling and torus points, and the one outcome of a run,
@@ -38,7 +40,7 @@ pub use branch::{
 pub use error::ContinuationError;
 pub use family::{
     CaseFamily, Family, FirstOrderCycle, FirstOrderMethod, LiteratureCoefficient, LiteraturePolynomialFamily,
-    PolynomialCoefficient, PolynomialFamily, TabulatedAlphaFamily,
+    ModelAlphaFamily, PolynomialCoefficient, PolynomialFamily, TabulatedAlphaFamily,
 };
 pub use parameter::{DERIVATIVE_KEYS, Parameter};
 pub use special::{

@@ -364,3 +364,80 @@ fn branch_ends_are_typed() {
     }
     assert!(fwd.points.iter().all(|p| p.period <= 1.02 * fwd.points[0].period));
 }
+
+/// A planform's model continues in α through its own quasi-steady roll equation
+/// (`ModelAlphaFamily`). Fed with a model that *is* Eq. 2–3 (the user-data `PolynomialAero`
+/// with the §4.1 derivatives, C_lp0 linear in α through 0 at 20° and +0.05 at 30°), the
+/// equation is Eq. 5 term by term, so the Hopf point must be at 20° and every orbit must be
+/// the one that shooting finds on `Eq5Roll` with the same derivatives: the two differ only by
+/// the two solvers' Newton tolerances (1e-10 rad on the shooting, 1e-9 on the corrector), so
+/// 1e-7 relative is a bound a wrong dynamic pressure, span or rate scale would exceed by orders.
+#[test]
+fn a_model_continued_in_alpha_is_eq5_when_the_model_is_eqs_2_3() {
+    use wingrock_dynamics::periodic_orbit_roll;
+    use wingrock_model::{DerivativeTable, PolynomialAero};
+    let base = delta80_spec_4_1();
+    let (a10, a40) = (10f64.to_radians(), 40f64.to_radians());
+    let table = DerivativeTable {
+        alpha: vec![a10, a40],
+        cl_beta: Some(vec![-0.10, -0.10]),
+        cl_p0: Some(vec![-0.05, 0.10]),
+        cl_pbeta: Some(vec![-0.30, -0.30]),
+        cl_pp: Some(vec![-1.0, -1.0]),
+        ..Default::default()
+    };
+    let aero = PolynomialAero::new(&table, base.reference.span, base.reference.area).unwrap();
+    let fam = ModelAlphaFamily::new(&aero, base.flight, base.mass, Kinematics::Paper).unwrap();
+    let range = ParameterRange::new(12f64.to_radians(), 38f64.to_radians()).unwrap();
+    let d = diagram(&fam, &range, &[], &ContinuationOptions::default()).unwrap();
+    let hopf: Vec<_> = d
+        .special_points
+        .iter()
+        .filter(|s| s.kind == SpecialKind::Hopf)
+        .collect();
+    assert_eq!(hopf.len(), 1, "{:?}", d.special_points);
+    // The model's gradient is a central difference (`RollModel`'s default, ~1e-10 relative), so
+    // the growth rate is known to ~1e-10 × Ω = 5e-10 1/s (Ω = 4.84 rad/s); it changes by
+    // 0.35 1/s per rad of α here, which places the zero to ~1.4e-9 rad. 1e-8 rad (6e-7°) allows
+    // the "about" of that estimate.
+    assert!(
+        (hopf[0].parameter - 20f64.to_radians()).abs() < 1e-8,
+        "{}",
+        hopf[0].parameter
+    );
+    let b = &d.branches[0];
+    assert!(b.points.len() > 20, "{} points", b.points.len());
+    let mut worst = 0.0f64;
+    for p in &b.points {
+        let t = (p.parameter - a10) / (a40 - a10);
+        let case = Case {
+            flight: wingrock_dynamics::FlightCondition {
+                alpha_s: p.parameter,
+                ..base.flight
+            },
+            derivatives: wingrock_dynamics::Derivatives {
+                cl_p0: -0.05 + t * 0.15,
+                ..base.derivatives
+            },
+            ..base
+        };
+        let o = periodic_orbit_roll(&Eq5Roll::from_case(&case, Kinematics::Paper), p.amplitude).unwrap();
+        let (ea, et) = (
+            p.amplitude / o.amplitude_first_harmonic - 1.0,
+            p.period / o.period - 1.0,
+        );
+        worst = worst.max(ea.abs()).max(et.abs());
+        assert!(
+            ea.abs() < 1e-7 && et.abs() < 1e-7,
+            "alpha {}: {ea:e} {et:e}",
+            p.parameter.to_degrees()
+        );
+        assert!(p.stable, "the supercritical branch of Eq. 5 is stable");
+    }
+    eprintln!(
+        "model family against Eq5Roll: worst relative gap {worst:e} over {} points",
+        b.points.len()
+    );
+    // a planform's first-order theory is the outer iteration, which the caller draws
+    assert!(d.first_order.is_empty());
+}

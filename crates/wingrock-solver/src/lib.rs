@@ -15,6 +15,7 @@
 //!   dynamic conditions (Eqs. 23–26, docs/theory.md §3), from any [`wingrock_model::AerodynamicModel`];
 //! * [`outcome`]: limit cycles, or the reason there is none (A ≤ 0, Ω² ≤ 0, no admissible
 //!   root, not converged, H undefined);
+//! * [`quasi_steady`]: any aerodynamic model as the roll equation itself ([`QuasiSteadyRoll`]);
 //! * [`predict`](mod@predict): 1-DOF through `wingrock-asymptotic`, 3-DOF through the two above.
 //!
 //! Units: radians inside, body axes, $\bar p = pb/2V$, derivatives per radian; frequencies in
@@ -35,6 +36,7 @@ pub mod outer_iteration;
 pub mod paper3dof;
 mod polynomial;
 pub mod predict;
+pub mod quasi_steady;
 
 pub use error::SolverError;
 pub use harmonic_balance::{HarmonicBalance, HarmonicBalanceOptions, ModePoint};
@@ -47,6 +49,7 @@ pub use outer_iteration::{
 };
 pub use paper3dof::{CubicInOmega, PaperSolution, cubic_solutions, fixed_point};
 pub use predict::{AMPLITUDE_MAX, PredictOptions, predict, predict_roll, roll_amplitude_limit};
+pub use quasi_steady::QuasiSteadyRoll;
 
 /// `x > bound`, false when either is NaN: "not `exceeds`" then means "fails the condition",
 /// which is how every admissibility test here must treat a NaN.
