@@ -609,7 +609,8 @@ fn report(
 
 /// `wingrock continue` of a `[geometry]` sweep case in α ([`ModelAlphaFamily`]): the planform's
 /// vortex-lattice model (as the sweep builds it, for its first configuration and flight) in its
-/// own quasi-steady 1-DOF roll equation, no derivative set in between. Default range: the case's
+/// own quasi-steady equations of motion (1-DOF roll, or the 3-DOF Eqs. 12–14 with the model's
+/// coefficients), no derivative set in between. Default range: the case's
 /// α list. Starts: the Hopf points, and every cycle the sweep's outer iteration converges to
 /// in the range (the paper's theory, docs/theory.md §3), shot on the exact equation.
 fn continue_geometry(
@@ -630,12 +631,6 @@ fn continue_geometry(
         ));
     }
     let spec = &sc.spec;
-    if spec.options.outer.dof != Dof::One {
-        return Err(format!(
-            "{}: invalid model.dof = 3: expected 1 for the continuation of a [geometry] case (the quasi-steady roll equation of the lattice is 1-DOF)",
-            path.display()
-        ));
-    }
     let (Some(conf), Some(fl)) = (spec.configurations.first(), spec.flights.first()) else {
         return Err(format!("{}: no configuration or flight to continue", path.display()));
     };
@@ -658,8 +653,14 @@ fn continue_geometry(
     let range = ParameterRange::new(lo, hi).map_err(|e| format!("--from/--to: {e}"))?;
     let model = conf.aero.build().map_err(|e| at(&e))?;
     let base_alpha = sc.alphas_deg.first().copied().unwrap_or(lo_deg).to_radians();
-    let family = ModelAlphaFamily::new(&*model, fl.at(base_alpha), conf.mass, spec.options.outer.kinematics)
-        .map_err(|e| at(&e))?;
+    let family = ModelAlphaFamily::new(
+        &*model,
+        fl.at(base_alpha),
+        conf.mass,
+        spec.options.outer.dof,
+        spec.options.outer.kinematics,
+    )
+    .map_err(|e| at(&e))?;
     // the theory's cycles start branches: cheap (the sweep of a planform takes well under a second)
     let result = wingrock_sweep::run(spec, &wingrock_sweep::Silent).map_err(|e| at(&e))?;
     let starts: Vec<CycleStart> = result
@@ -723,7 +724,7 @@ fn continue_geometry(
             String::new()
         };
         return Err(format!(
-            "{}: no branch in alpha_deg from {} to {}: no Hopf crossing of the lattice's quasi-steady roll and no cycle from the sweep{least}{split}",
+            "{}: no branch in alpha_deg from {} to {}: no Hopf crossing of the lattice's quasi-steady motion and no cycle from the sweep{least}{split}",
             path.display(),
             num(from.unwrap_or(dlo)),
             num(to.unwrap_or(dhi)),

@@ -188,7 +188,7 @@ fn a_planform_continues_through_its_lattice_and_says_why_there_is_no_branch() {
     assert!(!o.status.success());
     let err = String::from_utf8(o.stderr).unwrap();
     assert!(
-        err.contains("no Hopf crossing of the lattice's quasi-steady roll"),
+        err.contains("no Hopf crossing of the lattice's quasi-steady motion"),
         "{err}"
     );
     assert!(err.contains("least damped oscillatory growth rate is -"), "{err}");

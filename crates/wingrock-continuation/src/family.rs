@@ -11,14 +11,14 @@ use crate::parameter::Parameter;
 use serde::Serialize;
 use wingrock_asymptotic::{CycleStability, averaging};
 use wingrock_dynamics::{
-    Case, Derivatives, Eq5Roll, FlightCondition, Kinematics, MassProperties, PeriodicOrbit, PolynomialRoll, SectionMap,
-    ThreeDof, periodic_orbit_3dof, periodic_orbit_3dof_at, periodic_orbit_roll, periodic_orbit_roll_at,
-    section_coordinates_3dof, section_map_3dof, section_map_roll,
+    Case, Derivatives, Eq5Roll, FlightCondition, Kinematics, LateralModel, MassProperties, PeriodicOrbit,
+    PolynomialRoll, SectionMap, ThreeDof, periodic_orbit_3dof, periodic_orbit_3dof_at, periodic_orbit_roll,
+    periodic_orbit_roll_at, section_coordinates_3dof, section_map_3dof, section_map_roll,
 };
 use wingrock_model::AerodynamicModel;
 use wingrock_solver::{
-    Dof, LinearStability, Method, Outcome, PredictOptions, QuasiSteadyRoll, linear_stability_3dof,
-    linear_stability_roll, predict,
+    Dof, LinearStability, Method, Outcome, PredictOptions, QuasiSteadyLateral, QuasiSteadyRoll, linear_stability_3dof,
+    linear_stability_lateral, linear_stability_roll, predict,
 };
 
 /// The first-order method behind a [`FirstOrderCycle`].
@@ -317,44 +317,79 @@ impl<F: Fn(f64) -> Result<Derivatives, ContinuationError> + Sync> Family for Tab
 }
 
 /// An aerodynamic model (a planform's vortex lattice with vortex lift, or any other
-/// [`AerodynamicModel`]) continued in α through its own quasi-steady roll equation
-/// ([`QuasiSteadyRoll`]): at each α the 1-DOF free-to-roll motion is
-/// $\ddot\varphi = \bar q S b\,C_l(\alpha, \beta(\varphi), \bar p)/I_{xx}$ with the model's own
-/// $C_l$, so the branch needs no derivative set and no averaging. The first-order branch drawn
-/// alongside is the paper's outer iteration on the same model, which the caller supplies
-/// ([`Family::first_order`] here gives none; see there).
+/// [`AerodynamicModel`]) continued in α through its own quasi-steady equations of motion: at
+/// each α the 1-DOF free-to-roll motion
+/// $\ddot\varphi = \bar q S b\,C_l(\alpha, \beta(\varphi), \bar p)/I_{xx}$ ([`QuasiSteadyRoll`]), or
+/// the paper's 3-DOF Eqs. 12–14 with the model's $C_Y$, $C_l$, $C_n$ in place of the derivative
+/// expansion ([`QuasiSteadyLateral`]), so the branch needs no derivative set and no averaging.
+/// The first-order theory drawn alongside is the paper's outer iteration on the same model, which
+/// the caller supplies ([`Family::first_order`] here gives none; see there).
 pub struct ModelAlphaFamily<'a, M: ?Sized> {
     model: &'a M,
     flight: FlightCondition,
     mass: MassProperties,
+    dof: Dof,
     kinematics: Kinematics,
+    /// θ = α at every point (when the base flight has θ = α).
+    theta_follows_alpha: bool,
 }
 
 impl<'a, M: AerodynamicModel + ?Sized> ModelAlphaFamily<'a, M> {
-    /// The family of `model` with the speed and density of `flight` (its `alpha_s` is the base
-    /// value) and the roll inertia of `mass`; the inputs are checked here, once.
+    /// The family of `model` with the speed, density and gravity of `flight` (its `alpha_s` is
+    /// the base value; θ follows α when the flight has θ = α) and the mass properties of `mass`;
+    /// the inputs are checked here, once.
     pub fn new(
         model: &'a M,
         flight: FlightCondition,
         mass: MassProperties,
+        dof: Dof,
         kinematics: Kinematics,
     ) -> Result<Self, ContinuationError> {
-        QuasiSteadyRoll::new(model, &flight, &mass, kinematics)?;
-        Ok(Self {
+        let f = Self {
             model,
             flight,
             mass,
+            dof,
             kinematics,
-        })
+            theta_follows_alpha: flight.theta == flight.alpha_s,
+        };
+        match dof {
+            Dof::One => drop(f.roll(flight.alpha_s)?),
+            Dof::Three => drop(f.lateral(flight.alpha_s)?),
+        }
+        Ok(f)
     }
 
-    /// The roll equation at `alpha` (rad).
-    pub fn roll(&self, alpha: f64) -> Result<QuasiSteadyRoll<'a, M>, ContinuationError> {
-        let flight = FlightCondition {
+    fn flight_at(&self, alpha: f64) -> FlightCondition {
+        FlightCondition {
             alpha_s: alpha,
+            theta: if self.theta_follows_alpha {
+                alpha
+            } else {
+                self.flight.theta
+            },
             ..self.flight
-        };
-        Ok(QuasiSteadyRoll::new(self.model, &flight, &self.mass, self.kinematics)?)
+        }
+    }
+
+    /// The 1-DOF roll equation at `alpha` (rad).
+    pub fn roll(&self, alpha: f64) -> Result<QuasiSteadyRoll<'a, M>, ContinuationError> {
+        Ok(QuasiSteadyRoll::new(
+            self.model,
+            &self.flight_at(alpha),
+            &self.mass,
+            self.kinematics,
+        )?)
+    }
+
+    /// The 3-DOF equations at `alpha` (rad).
+    pub fn lateral(&self, alpha: f64) -> Result<QuasiSteadyLateral<'a, M>, ContinuationError> {
+        Ok(QuasiSteadyLateral::new(
+            self.model,
+            &self.flight_at(alpha),
+            &self.mass,
+            self.kinematics,
+        )?)
     }
 }
 
@@ -366,37 +401,68 @@ impl<M: AerodynamicModel + ?Sized> Family for ModelAlphaFamily<'_, M> {
         self.flight.alpha_s
     }
     fn section(&self) -> (usize, usize) {
-        (1, 0)
+        match self.lateral(self.flight.alpha_s) {
+            Ok(m) if self.dof == Dof::Three => {
+                let (sec, amp) = section_coordinates_3dof(&m);
+                (sec.len(), sec.iter().position(|&i| i == amp).unwrap_or(0))
+            }
+            _ => (1, 0),
+        }
     }
     fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
-        Ok(section_map_roll(
-            &self.roll(lambda)?,
-            u.first().copied().unwrap_or(f64::NAN),
-        )?)
+        Ok(match self.dof {
+            Dof::One => section_map_roll(&self.roll(lambda)?, u.first().copied().unwrap_or(f64::NAN))?,
+            Dof::Three => section_map_3dof(&self.lateral(lambda)?, u)?,
+        })
     }
     fn orbit(&self, lambda: f64, u: &[f64]) -> Result<PeriodicOrbit, ContinuationError> {
-        Ok(periodic_orbit_roll_at(
-            &self.roll(lambda)?,
-            u.first().copied().unwrap_or(f64::NAN),
-        )?)
+        Ok(match self.dof {
+            Dof::One => periodic_orbit_roll_at(&self.roll(lambda)?, u.first().copied().unwrap_or(f64::NAN))?,
+            Dof::Three => periodic_orbit_3dof_at(&self.lateral(lambda)?, u)?,
+        })
     }
     fn shoot(&self, lambda: f64, amplitude_guess: f64) -> Result<PeriodicOrbit, ContinuationError> {
-        Ok(periodic_orbit_roll(&self.roll(lambda)?, amplitude_guess)?)
+        Ok(match self.dof {
+            Dof::One => periodic_orbit_roll(&self.roll(lambda)?, amplitude_guess)?,
+            Dof::Three => periodic_orbit_3dof(&self.lateral(lambda)?, amplitude_guess, None)?,
+        })
     }
     fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
-        vec![orbit.initial_state[0]]
+        match (self.dof, self.lateral(self.flight.alpha_s)) {
+            (Dof::Three, Ok(m)) => {
+                let (sec, _) = section_coordinates_3dof(&m);
+                let y = &orbit.initial_state;
+                // initial_state is [β, φ, p, ψ, ψ̇]; the reduced index 3 (ψ̇) is y[4]
+                sec.iter().map(|&i| if i == 3 { y[4] } else { y[i] }).collect()
+            }
+            _ => vec![orbit.initial_state[0]],
+        }
     }
-    fn small_orbit_guess(&self, _lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
-        Ok(vec![amplitude])
+    fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
+        match self.dof {
+            Dof::One => Ok(vec![amplitude]),
+            Dof::Three => {
+                let m = self.lateral(lambda)?;
+                let (sec, _) = section_coordinates_3dof(&m);
+                let z = [m.sideslip_per_roll() * amplitude, amplitude, 0.0, 0.0];
+                Ok(sec.iter().map(|&i| z[i]).collect())
+            }
+        }
     }
     fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
-        // the trim of a symmetric wing is φ = 0; an asymmetric one is found from there
-        let (_, s) = linear_stability_roll(&self.roll(lambda)?, 0.0)?;
-        Ok(oscillatory_growth(&s))
+        match self.dof {
+            // the trim of a symmetric wing is φ = 0; an asymmetric one is found from there
+            Dof::One => {
+                let (_, s) = linear_stability_roll(&self.roll(lambda)?, 0.0)?;
+                Ok(oscillatory_growth(&s))
+            }
+            // linearised at z = 0, as the derivative-set 3-DOF onset is (lateral_matrix)
+            Dof::Three => Ok(oscillatory_growth(&linear_stability_lateral(&self.lateral(lambda)?)?)),
+        }
     }
-    /// None: the quadrature averaging of this equation costs about 0.8 s per α on the default
-    /// 40 × 24 lattice (some 10⁵ model evaluations at 9 µs), two minutes for a diagram's 121
-    /// samples. The first-order theory of a planform is the paper's outer iteration at the
+    /// None: the quadrature averaging of the 1-DOF equation costs about 0.8 s per α on the
+    /// default 40 × 24 lattice (some 10⁵ model evaluations at 9 µs), two minutes for a diagram's
+    /// 121 samples. The first-order theory of a planform is the paper's outer iteration at the
     /// average dynamic conditions (docs/theory.md §3), which `wingrock continue` draws beside the
     /// branch from the sweep's own results ([`FirstOrderMethod::OuterIteration`]).
     fn first_order(&self, _lambda: f64) -> Vec<(FirstOrderMethod, FirstOrderCycle)> {

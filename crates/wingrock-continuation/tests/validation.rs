@@ -387,7 +387,7 @@ fn a_model_continued_in_alpha_is_eq5_when_the_model_is_eqs_2_3() {
         ..Default::default()
     };
     let aero = PolynomialAero::new(&table, base.reference.span, base.reference.area).unwrap();
-    let fam = ModelAlphaFamily::new(&aero, base.flight, base.mass, Kinematics::Paper).unwrap();
+    let fam = ModelAlphaFamily::new(&aero, base.flight, base.mass, Dof::One, Kinematics::Paper).unwrap();
     let range = ParameterRange::new(12f64.to_radians(), 38f64.to_radians()).unwrap();
     let d = diagram(&fam, &range, &[], &ContinuationOptions::default()).unwrap();
     let hopf: Vec<_> = d
@@ -440,4 +440,68 @@ fn a_model_continued_in_alpha_is_eq5_when_the_model_is_eqs_2_3() {
     );
     // a planform's first-order theory is the outer iteration, which the caller draws
     assert!(d.first_order.is_empty());
+}
+
+/// The 3-DOF form of the test above: the flying wing's derivative set (constant in α) as a
+/// `PolynomialAero`, continued in α with `ModelAlphaFamily` (`QuasiSteadyLateral`, whose
+/// Jacobian is a central difference), against `CaseFamily` on Eqs. 12–14 (analytic Jacobian).
+/// The Hopf points agree to the growth rate's finite-difference error (as above, ~1e-10
+/// relative, over a growth slope of order 1 1/s per rad: 1e-8 rad allowed); every orbit of the
+/// model branch, shot again on `ThreeDof`, agrees to the Newton tolerances (1e-7 relative).
+#[test]
+fn a_model_continued_in_alpha_is_eqs_12_14_when_the_model_is_eqs_2_3() {
+    use wingrock_model::{DerivativeTable, PolynomialAero};
+    let base = flying_wing_76_300fps();
+    let d = base.derivatives;
+    let two = |x: f64| Some(vec![x, x]);
+    let table = DerivativeTable {
+        alpha: vec![10f64.to_radians(), 60f64.to_radians()],
+        cl0: two(d.cl0),
+        cl_beta: two(d.cl_beta),
+        cl_p0: two(d.cl_p0),
+        cl_pbeta: two(d.cl_pbeta),
+        cl_pp: two(d.cl_pp),
+        cl_r: two(d.cl_r),
+        cn0: two(d.cn0),
+        cn_beta: two(d.cn_beta),
+        cn_p0: two(d.cn_p0),
+        cn_pbeta: two(d.cn_pbeta),
+        cn_pp: two(d.cn_pp),
+        cn_r: two(d.cn_r),
+        cy0: two(d.cy0),
+        cy_beta: two(d.cy_beta),
+        cy_p: two(d.cy_p),
+        cy_r: two(d.cy_r),
+        ..Default::default()
+    };
+    let aero = PolynomialAero::new(&table, base.reference.span, base.reference.area).unwrap();
+    let model = ModelAlphaFamily::new(&aero, base.flight, base.mass, Dof::Three, Kinematics::Paper).unwrap();
+    let exact = CaseFamily::new(base, Parameter::Alpha, Dof::Three, Kinematics::Paper).unwrap();
+    let range = ParameterRange::new(40f64.to_radians(), 55f64.to_radians()).unwrap();
+    let hm = hopf_points(&model, &range, 121).unwrap();
+    let he = hopf_points(&exact, &range, 121).unwrap();
+    assert_eq!(hm.len(), 1, "{hm:?}");
+    assert_eq!(he.len(), 1, "{he:?}");
+    assert!((hm[0] - he[0]).abs() < 1e-8, "{} against {}", hm[0], he[0]);
+    let dm = diagram(&model, &range, &[], &ContinuationOptions::default()).unwrap();
+    let b = &dm.branches[0];
+    assert!(b.points.len() > 10, "{} points", b.points.len());
+    let mut worst = 0.0f64;
+    for p in &b.points {
+        let o = exact.shoot(p.parameter, p.amplitude).unwrap();
+        let (ea, et) = (
+            p.amplitude / o.amplitude_first_harmonic - 1.0,
+            p.period / o.period - 1.0,
+        );
+        worst = worst.max(ea.abs()).max(et.abs());
+        assert!(
+            ea.abs() < 1e-7 && et.abs() < 1e-7,
+            "alpha {}: {ea:e} {et:e}",
+            p.parameter.to_degrees()
+        );
+    }
+    eprintln!(
+        "3-DOF model family against ThreeDof: worst relative gap {worst:e} over {} points",
+        b.points.len()
+    );
 }

@@ -280,6 +280,56 @@ impl ThreeDof {
     }
 }
 
+/// The lateral equations of motion on the reduced state $z = [\beta, \varphi, p, \dot\psi]$
+/// (rad, rad, rad/s, rad/s): what the 3-DOF shooting of [`crate::shooting`] integrates. The
+/// paper's Eqs. 12–14 ([`ThreeDof`]) are one; an aerodynamic model used directly is another
+/// (`wingrock_solver::QuasiSteadyLateral`).
+pub trait LateralModel: Sync {
+    /// $\dot z$.
+    fn rhs_reduced(&self, z: &[f64; 4]) -> [f64; 4];
+
+    /// $\partial\dot z/\partial z$, row-major. The default is a central difference with a step
+    /// of $\epsilon^{1/3}\max(|z_j|, 10^{-3})$ per coordinate (truncation and round-off balance
+    /// there, about 1e-10 relative for a smooth field), as [`RollModel`]'s default.
+    fn jacobian_reduced(&self, z: &[f64; 4]) -> [[f64; 4]; 4] {
+        let cbrt_eps = f64::EPSILON.cbrt();
+        let mut jac = [[0.0; 4]; 4];
+        for j in 0..4 {
+            let h = cbrt_eps * z[j].abs().max(1e-3);
+            let (mut up, mut dn) = (*z, *z);
+            up[j] += h;
+            dn[j] -= h;
+            let (fu, fd) = (self.rhs_reduced(&up), self.rhs_reduced(&dn));
+            for i in 0..4 {
+                jac[i][j] = (fu[i] - fd[i]) / (2.0 * h);
+            }
+        }
+        jac
+    }
+
+    /// $\bar Y_p$, the in-phase sideslip per rad of roll of Eq. 12 with $H = 0$: the start guess
+    /// $\beta = \bar Y_p\varphi$ of the shooting.
+    fn sideslip_per_roll(&self) -> f64;
+
+    /// $\bar Y_\varphi = (g/V)\cos\theta$, 1/s; zero makes $\varphi$ a neutral coordinate.
+    fn gravity_term(&self) -> f64;
+}
+
+impl LateralModel for ThreeDof {
+    fn rhs_reduced(&self, z: &[f64; 4]) -> [f64; 4] {
+        ThreeDof::rhs_reduced(self, z)
+    }
+    fn jacobian_reduced(&self, z: &[f64; 4]) -> [[f64; 4]; 4] {
+        ThreeDof::jacobian_reduced(self, z)
+    }
+    fn sideslip_per_roll(&self) -> f64 {
+        self.barred.y_p
+    }
+    fn gravity_term(&self) -> f64 {
+        self.barred.y_phi
+    }
+}
+
 /// sign(x) with sign(0) = 0 (the derivative of |x| away from the kink, averaged at it).
 #[inline]
 fn sign(x: f64) -> f64 {

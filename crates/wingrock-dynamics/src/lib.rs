@@ -60,7 +60,7 @@ pub mod simulate;
 pub mod types;
 
 pub use dimensional::{BarredDerivatives, DimensionalDerivatives, MomentDerivatives};
-pub use eom::{Eq5Roll, Kinematics, PolynomialRoll, RollModel, ThreeDof};
+pub use eom::{Eq5Roll, Kinematics, LateralModel, PolynomialRoll, RollModel, ThreeDof};
 pub use error::DynamicsError;
 pub use integrate::{
     Crossing, DenseStep, Dopri5, Event, IntegratorOptions, IntegratorStats, OdeSystem, find_crossings, find_events,

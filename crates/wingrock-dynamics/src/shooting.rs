@@ -33,7 +33,7 @@
 //!   section coordinates are then $[\beta, \dot\psi]$ (two multipliers) and the orbit is reported
 //!   with zero mean roll angle.
 
-use crate::eom::{RollModel, ThreeDof};
+use crate::eom::{LateralModel, RollModel};
 use crate::error::{DynamicsError, finite};
 use crate::integrate::{Crossing, DenseStep, Dopri5, Event, IntegratorOptions, OdeSystem, find_crossings};
 use crate::simulate::{Channels, DIVERGENCE_ROLL, measure_cycle};
@@ -95,12 +95,14 @@ impl<M: RollModel> Flow<2> for RollFlow<'_, M> {
     }
 }
 
-impl Flow<4> for ThreeDof {
+struct LateralFlow<'a, M: ?Sized>(&'a M);
+
+impl<M: LateralModel + ?Sized> Flow<4> for LateralFlow<'_, M> {
     fn f(&self, z: &[f64; 4]) -> [f64; 4] {
-        self.rhs_reduced(z)
+        self.0.rhs_reduced(z)
     }
     fn jac(&self, z: &[f64; 4]) -> [[f64; 4]; 4] {
-        self.jacobian_reduced(z)
+        self.0.jacobian_reduced(z)
     }
 }
 
@@ -377,8 +379,8 @@ pub fn periodic_orbit_roll<M: RollModel>(model: &M, amplitude_guess: f64) -> Res
 /// start $G_0$), $\dot\psi = 0$, carried over two cycles of the flow so that the fast modes die
 /// out. A `state_guess` $[\beta, \varphi, p, \psi, \dot\psi]$ (any point near the orbit, e.g. the
 /// end of a simulation) is carried to its next positive roll peak instead.
-pub fn periodic_orbit_3dof(
-    model: &ThreeDof,
+pub fn periodic_orbit_3dof<M: LateralModel + ?Sized>(
+    model: &M,
     amplitude_guess: f64,
     state_guess: Option<[f64; 5]>,
 ) -> Result<PeriodicOrbit, DynamicsError> {
@@ -397,20 +399,24 @@ pub fn periodic_orbit_3dof(
             }
             ([y[0], y[1], y[2], y[4]], 1)
         }
-        None => ([model.barred.y_p * amplitude_guess, amplitude_guess, 0.0, 0.0], 2),
+        None => (
+            [model.sideslip_per_roll() * amplitude_guess, amplitude_guess, 0.0, 0.0],
+            2,
+        ),
     };
     let z0 = advance_to_peak(model, start, peaks)?;
+    let flow = LateralFlow(model);
     // Without gravity (Ȳ_φ = 0) φ appears nowhere on the right-hand side: shifting it is a
     // symmetry (another multiplier 1), so the section coordinates are [β, ψ̇] and φ rides along.
-    let phi_neutral = model.barred.y_phi == 0.0;
+    let phi_neutral = model.gravity_term() == 0.0;
     let (sec, amp): (&[usize], usize) = if phi_neutral { (&[0, 3], 0) } else { (&[0, 1, 3], 1) };
-    let c = newton::<_, 4, 20>(model, z0, 1, 2, sec, amp)?;
+    let c = newton::<_, 4, 20>(&flow, z0, 1, 2, sec, amp)?;
     let init = vec![c.z[0], c.z[1], 0.0, 0.0, c.z[3]];
-    finish::<_, 4, 20>(model, c, 1, 2, init, phi_neutral)
+    finish::<_, 4, 20>(&flow, c, 1, 2, init, phi_neutral)
 }
 
 /// Carry $z$ forward to its `peaks`-th positive roll peak (a falling zero of $p$ at $t > 0$).
-fn advance_to_peak(model: &ThreeDof, z: [f64; 4], peaks: usize) -> Result<[f64; 4], DynamicsError> {
+fn advance_to_peak<M: LateralModel + ?Sized>(model: &M, z: [f64; 4], peaks: usize) -> Result<[f64; 4], DynamicsError> {
     let sys = |_t: f64, z: &[f64; 4]| model.rhs_reduced(z);
     let opts = IntegratorOptions {
         rtol: 1e-10,
@@ -460,8 +466,8 @@ pub struct SectionMap {
 /// deflate the trivial fixed point: $[\beta, \varphi, \dot\psi]$ with $\varphi$, or, without
 /// gravity ($\bar Y_\varphi = 0$, $\varphi$ a neutral translation), $[\beta, \dot\psi]$ with
 /// $\beta$ (module docs).
-pub fn section_coordinates_3dof(model: &ThreeDof) -> (&'static [usize], usize) {
-    if model.barred.y_phi == 0.0 {
+pub fn section_coordinates_3dof<M: LateralModel + ?Sized>(model: &M) -> (&'static [usize], usize) {
+    if model.gravity_term() == 0.0 {
         (&[0, 3], 0)
     } else {
         (&[0, 1, 3], 1)
@@ -498,12 +504,13 @@ pub fn section_map_roll<M: RollModel>(model: &M, a: f64) -> Result<SectionMap, D
 
 /// The 3-DOF return map from the positive roll peak with section coordinates `u` in the order
 /// of [`section_coordinates_3dof`] ($p = 0$; without gravity $\varphi = 0$ at the start).
-pub fn section_map_3dof(model: &ThreeDof, u: &[f64]) -> Result<SectionMap, DynamicsError> {
+pub fn section_map_3dof<M: LateralModel + ?Sized>(model: &M, u: &[f64]) -> Result<SectionMap, DynamicsError> {
     let (sec, _) = section_coordinates_3dof(model);
     check_section(u, sec.len())?;
     let z = section_state(sec, u);
-    let ret = return_map::<_, 4, 20>(model, &z, 1, 2, None)?;
-    let dp = section_jacobian(model, &ret, 2, sec);
+    let flow = LateralFlow(model);
+    let ret = return_map::<_, 4, 20>(&flow, &z, 1, 2, None)?;
+    let dp = section_jacobian(&flow, &ret, 2, sec);
     Ok(SectionMap {
         image: sec.iter().map(|&i| ret.z[i]).collect(),
         jacobian: dp,
@@ -541,13 +548,14 @@ pub fn periodic_orbit_roll_at<M: RollModel>(model: &M, a: f64) -> Result<Periodi
 
 /// The 3-DOF orbit through the section point `u` ([`section_map_3dof`]), measured without a
 /// Newton iteration, as [`periodic_orbit_roll_at`].
-pub fn periodic_orbit_3dof_at(model: &ThreeDof, u: &[f64]) -> Result<PeriodicOrbit, DynamicsError> {
+pub fn periodic_orbit_3dof_at<M: LateralModel + ?Sized>(model: &M, u: &[f64]) -> Result<PeriodicOrbit, DynamicsError> {
     let (sec, _) = section_coordinates_3dof(model);
     check_section(u, sec.len())?;
     let z = section_state(sec, u);
+    let flow = LateralFlow(model);
     let mut steps = Vec::new();
-    let ret = return_map::<_, 4, 20>(model, &z, 1, 2, Some(&mut steps))?;
-    let dp = section_jacobian(model, &ret, 2, sec);
+    let ret = return_map::<_, 4, 20>(&flow, &z, 1, 2, Some(&mut steps))?;
+    let dp = section_jacobian(&flow, &ret, 2, sec);
     let residual = sec.iter().map(|&i| (ret.z[i] - z[i]).abs()).fold(0.0, f64::max);
     let c = Converged {
         z,

@@ -41,7 +41,7 @@ pub mod quasi_steady;
 pub use error::SolverError;
 pub use harmonic_balance::{HarmonicBalance, HarmonicBalanceOptions, ModePoint};
 pub use method::{Dof, Method, method_label};
-pub use onset::{lateral_matrix, linear_stability_3dof, linear_stability_roll};
+pub use onset::{lateral_matrix, linear_stability_3dof, linear_stability_lateral, linear_stability_roll};
 pub use onset_alpha::{Criticality, OnsetAlpha, OnsetCriterion, OnsetOptions, OnsetReport, OnsetSample, onset_alpha};
 pub use outcome::{LimitCycle, LinearStability, NoLimitCycleReason, Outcome, Prediction, admissible, principal};
 pub use outer_iteration::{
@@ -49,7 +49,7 @@ pub use outer_iteration::{
 };
 pub use paper3dof::{CubicInOmega, PaperSolution, cubic_solutions, fixed_point};
 pub use predict::{AMPLITUDE_MAX, PredictOptions, predict, predict_roll, roll_amplitude_limit};
-pub use quasi_steady::QuasiSteadyRoll;
+pub use quasi_steady::{QuasiSteadyLateral, QuasiSteadyRoll};
 
 /// `x > bound`, false when either is NaN: "not `exceeds`" then means "fails the condition",
 /// which is how every admissibility test here must treat a NaN.

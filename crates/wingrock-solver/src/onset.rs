@@ -20,7 +20,7 @@ use crate::error::SolverError;
 use crate::outcome::LinearStability;
 use nalgebra::Matrix4;
 use nalgebra::linalg::Schur;
-use wingrock_dynamics::{BarredDerivatives, RollModel};
+use wingrock_dynamics::{BarredDerivatives, LateralModel, RollModel};
 
 /// The 4×4 linearization of Eqs. 12–14 on $(\beta, \varphi, p, \dot\psi)$ (rad, rad, rad/s, rad/s).
 pub fn lateral_matrix(b: &BarredDerivatives) -> Matrix4<f64> {
@@ -70,13 +70,16 @@ const LATERAL_ENTRY_NAMES: [[&str; 4]; 4] = [
 /// after [`EIGEN_MAX_ITERATIONS`] QR iterations: never a number from an unconverged
 /// decomposition, never an open-ended loop.
 pub fn lateral_eigenvalues(b: &BarredDerivatives) -> Result<Vec<(f64, f64)>, SolverError> {
-    let m = lateral_matrix(b);
+    matrix_eigenvalues(lateral_matrix(b), &LATERAL_ENTRY_NAMES)
+}
+
+fn matrix_eigenvalues(m: Matrix4<f64>, names: &[[&'static str; 4]; 4]) -> Result<Vec<(f64, f64)>, SolverError> {
     for i in 0..4 {
         for k in 0..4 {
             let v = m[(i, k)];
             if !v.is_finite() {
                 return Err(SolverError::NonFiniteLinearization {
-                    entry: LATERAL_ENTRY_NAMES[i][k],
+                    entry: names[i][k],
                     value: v,
                 });
             }
@@ -96,6 +99,15 @@ pub fn lateral_eigenvalues(b: &BarredDerivatives) -> Result<Vec<(f64, f64)>, Sol
         });
     }
     Ok(eig)
+}
+
+/// Linear stability of the origin of any [`LateralModel`] from its Jacobian at $z = 0$ (the
+/// 4×4 of [`lateral_matrix`] for [`wingrock_dynamics::ThreeDof`]); the errors of
+/// [`lateral_eigenvalues`].
+pub fn linear_stability_lateral<M: LateralModel + ?Sized>(model: &M) -> Result<LinearStability, SolverError> {
+    let j = model.jacobian_reduced(&[0.0; 4]);
+    let m = Matrix4::from_fn(|i, k| j[i][k]);
+    matrix_eigenvalues(m, &LATERAL_ENTRY_NAMES).map(LinearStability::from_eigenvalues)
 }
 
 /// Linear stability of the 3-DOF origin (the 4×4 eigenvalues); the errors of

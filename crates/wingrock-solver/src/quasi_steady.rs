@@ -7,14 +7,28 @@
 //! $$\ddot\varphi = \frac{\bar q S b}{I_{xx}}\,C_l\!\left(\alpha_s,\ \beta(\varphi),\
 //!   \bar p = \frac{\dot\varphi b}{2V},\ \bar r = 0\right),$$
 //!
-//! with $\beta = \varphi\sin\alpha_s$ (Eq. 4, [`Kinematics::Paper`]) or
+//! ([`QuasiSteadyRoll`]), with $\beta = \varphi\sin\alpha_s$ (Eq. 4, [`Kinematics::Paper`]) or
 //! $\sin\beta = \sin\alpha_s\sin\varphi$ ([`Kinematics::Exact`]). For a model of the form of Eqs.
 //! 2–3 this is Eq. 5 term by term; for the vortex lattice with vortex lift it is the exact
 //! quasi-steady roll dynamics whose first-order approximation the outer iteration of
 //! [`crate::outer_iteration`] computes.
+//!
+//! [`QuasiSteadyLateral`] does the same for the paper's three degrees of freedom: Eqs. 12–14
+//! with the model's $C_Y$, $C_l$, $C_n$ at the instantaneous $(\beta, \bar p, \bar r)$ in place of
+//! the derivative expansion,
+//!
+//! $$\dot\beta = \frac{\bar q S}{mV}C_Y + p\sin\alpha_s - \dot\psi\cos^2\alpha_s + \frac gV\cos\theta\,\varphi,
+//!   \quad \dot p = \bar I\Big(L + \frac{I_{xz}}{I_{xx}}N\Big),
+//!   \quad \ddot\psi = \frac{\bar I}{\cos\alpha_s}\Big(\frac{I_{xz}}{I_{zz}}L + N\Big),$$
+//!
+//! $L = \bar q S b C_l/I_{xx}$, $N = \bar q S b C_n/I_{zz}$, $\bar p = pb/2V$,
+//! $\bar r = \dot\psi\cos\alpha_s\,b/2V$ (the body yaw rate of the paper's kinematics) and
+//! $\bar I = (1 - I_{xz}^2/I_{xx}I_{zz})^{-1}$; with [`Kinematics::Exact`] the gravity term is
+//! $\sin\varphi$. For a model of the form of Eqs. 2–3 this is Eq. 15's [`wingrock_dynamics::ThreeDof`]
+//! term by term.
 
 use crate::error::SolverError;
-use wingrock_dynamics::{FlightCondition, Kinematics, MassProperties, RollModel};
+use wingrock_dynamics::{FlightCondition, Kinematics, LateralModel, MassProperties, RollModel};
 use wingrock_model::{AeroState, AerodynamicModel};
 
 /// [`RollModel`] of the module equation over any [`AerodynamicModel`].
@@ -124,5 +138,138 @@ impl<M: AerodynamicModel + ?Sized> RollModel for QuasiSteadyRoll<'_, M> {
         self.model
             .coefficients(&self.state(phi, phi_dot))
             .map_or(f64::NAN, |c| self.moment_scale * c.rolling_moment)
+    }
+}
+
+/// The module's 3-DOF equations over any [`AerodynamicModel`] (a [`LateralModel`]).
+#[derive(Clone, Copy)]
+pub struct QuasiSteadyLateral<'a, M: ?Sized> {
+    model: &'a M,
+    alpha: f64,
+    sin_alpha: f64,
+    cos_alpha: f64,
+    /// $\bar q S/(mV)$, 1/s.
+    side_scale: f64,
+    /// $\bar q S b/I_{xx}$ and $\bar q S b/I_{zz}$, s⁻².
+    roll_scale: f64,
+    yaw_scale: f64,
+    /// $I_{xz}/I_{xx}$, $I_{xz}/I_{zz}$ and $\bar I$.
+    xz_over_xx: f64,
+    xz_over_zz: f64,
+    ibar: f64,
+    /// $b/2V$, s.
+    rate_scale: f64,
+    /// $(g/V)\cos\theta$, 1/s.
+    gravity: f64,
+    kinematics: Kinematics,
+}
+
+impl<M: AerodynamicModel + ?Sized> std::fmt::Debug for QuasiSteadyLateral<'_, M> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("QuasiSteadyLateral")
+            .field("alpha", &self.alpha)
+            .field("gravity", &self.gravity)
+            .field("kinematics", &self.kinematics)
+            .finish_non_exhaustive()
+    }
+}
+
+impl<'a, M: AerodynamicModel + ?Sized> QuasiSteadyLateral<'a, M> {
+    /// The 3-DOF equations of `model` at `flight` (α, θ, V, ρ, g) with the mass and inertias of
+    /// `mass`; checked as [`QuasiSteadyRoll::new`] plus a positive mass and I_zz and a positive
+    /// definite inertia (I_xz² < I_xx I_zz).
+    pub fn new(
+        model: &'a M,
+        flight: &FlightCondition,
+        mass: &MassProperties,
+        kinematics: Kinematics,
+    ) -> Result<Self, SolverError> {
+        let roll = QuasiSteadyRoll::new(model, flight, mass, kinematics)?;
+        let bad = |field: &'static str, value: f64, expected: &'static str| SolverError::InvalidInput {
+            field,
+            value,
+            expected,
+        };
+        if !(mass.mass.is_finite() && mass.mass > 0.0) {
+            return Err(bad("mass.mass", mass.mass, "a positive mass (3-DOF)"));
+        }
+        if !(mass.izz.is_finite() && mass.izz > 0.0) {
+            return Err(bad("mass.Izz", mass.izz, "a positive yaw inertia (3-DOF)"));
+        }
+        let det = 1.0 - mass.ixz * mass.ixz / (mass.ixx * mass.izz);
+        if !(mass.ixz.is_finite() && det > 0.0) {
+            return Err(bad("mass.Ixz", mass.ixz, "|Ixz| < sqrt(Ixx Izz)"));
+        }
+        if !(flight.gravity.is_finite() && flight.theta.is_finite()) {
+            return Err(bad(
+                "flight.gravity",
+                flight.gravity,
+                "a finite gravity and pitch attitude",
+            ));
+        }
+        let q = flight.dynamic_pressure();
+        let (s, b) = (model.reference_area(), model.reference_span());
+        let (sa, ca) = flight.alpha_s.sin_cos();
+        Ok(Self {
+            model,
+            alpha: roll.alpha,
+            sin_alpha: sa,
+            cos_alpha: ca,
+            side_scale: q * s / (mass.mass * flight.speed),
+            roll_scale: q * s * b / mass.ixx,
+            yaw_scale: q * s * b / mass.izz,
+            xz_over_xx: mass.ixz / mass.ixx,
+            xz_over_zz: mass.ixz / mass.izz,
+            ibar: 1.0 / det,
+            rate_scale: roll.rate_scale,
+            gravity: flight.gravity / flight.speed * flight.theta.cos(),
+            kinematics,
+        })
+    }
+}
+
+impl<M: AerodynamicModel + ?Sized> LateralModel for QuasiSteadyLateral<'_, M> {
+    /// The module's equations; NaN where the model has no answer.
+    fn rhs_reduced(&self, z: &[f64; 4]) -> [f64; 4] {
+        let [beta, phi, p, psi_dot] = *z;
+        let state = AeroState {
+            alpha: self.alpha,
+            beta,
+            pbar: p * self.rate_scale,
+            rbar: psi_dot * self.cos_alpha * self.rate_scale,
+        };
+        let Ok(c) = self.model.coefficients(&state) else {
+            return [f64::NAN; 4];
+        };
+        let grav = match self.kinematics {
+            Kinematics::Paper => phi,
+            Kinematics::Exact => phi.sin(),
+        };
+        let (l, n) = (self.roll_scale * c.rolling_moment, self.yaw_scale * c.yawing_moment);
+        [
+            self.side_scale * c.side_force + self.sin_alpha * p - self.cos_alpha * self.cos_alpha * psi_dot
+                + self.gravity * grav,
+            p,
+            self.ibar * (l + self.xz_over_xx * n),
+            self.ibar / self.cos_alpha * (self.xz_over_zz * l + n),
+        ]
+    }
+    fn sideslip_per_roll(&self) -> f64 {
+        // Ȳ_p = Y_p + sin α from the model's side-force slope in p̄ at the trim
+        let h = 1e-4;
+        let at = |pbar: f64| {
+            self.model
+                .coefficients(&AeroState {
+                    alpha: self.alpha,
+                    beta: 0.0,
+                    pbar,
+                    rbar: 0.0,
+                })
+                .map_or(0.0, |c| c.side_force)
+        };
+        self.side_scale * self.rate_scale * (at(h) - at(-h)) / (2.0 * h) + self.sin_alpha
+    }
+    fn gravity_term(&self) -> f64 {
+        self.gravity
     }
 }
