@@ -723,8 +723,30 @@ fn continue_geometry(
         } else {
             String::new()
         };
+        let failed = match d.failed_starts.first() {
+            Some(f) => format!(
+                "; {} start(s) from the sweep's cycles failed, the first: {f}",
+                d.failed_starts.len()
+            ),
+            None => String::new(),
+        };
+        let hopf: Vec<String> = d
+            .special_points
+            .iter()
+            .filter(|p| p.kind == SpecialKind::Hopf)
+            .map(|p| num((p.parameter.to_degrees() * 1e6).round() / 1e6))
+            .collect();
+        if !hopf.is_empty() {
+            return Err(format!(
+                "{}: no branch in alpha_deg from {} to {}: Hopf point(s) of the lattice's quasi-steady motion at alpha = {} deg, but no branch started{failed}",
+                path.display(),
+                num(from.unwrap_or(dlo)),
+                num(to.unwrap_or(dhi)),
+                hopf.join(", ")
+            ));
+        }
         return Err(format!(
-            "{}: no branch in alpha_deg from {} to {}: no Hopf crossing of the lattice's quasi-steady motion and no cycle from the sweep{least}{split}",
+            "{}: no branch in alpha_deg from {} to {}: no Hopf crossing of the lattice's quasi-steady motion and no branch from the sweep's cycles{least}{split}{failed}",
             path.display(),
             num(from.unwrap_or(dlo)),
             num(to.unwrap_or(dhi)),
