@@ -353,9 +353,14 @@ impl<'a, M: AerodynamicModel + ?Sized> ModelAlphaFamily<'a, M> {
             kinematics,
             theta_follows_alpha: flight.theta == flight.alpha_s,
         };
+        // the equations at the base α check every input once
         match dof {
-            Dof::One => drop(f.roll(flight.alpha_s)?),
-            Dof::Three => drop(f.lateral(flight.alpha_s)?),
+            Dof::One => {
+                f.roll(flight.alpha_s)?;
+            }
+            Dof::Three => {
+                f.lateral(flight.alpha_s)?;
+            }
         }
         Ok(f)
     }
