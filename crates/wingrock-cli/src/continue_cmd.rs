@@ -713,7 +713,7 @@ fn continue_geometry(
         let divergent = growth.iter().filter(|x| x.1.is_none()).count();
         let least = worst.map_or(String::new(), |(a, g)| {
             format!(
-                "; the trim's least damped oscillatory growth rate is {} 1/s, at alpha = {} deg",
+                "; the trim's largest oscillatory growth rate is {} 1/s (negative: damped), at alpha = {} deg",
                 num(g),
                 num((a.to_degrees() * 1e9).round() / 1e9)
             )

@@ -191,7 +191,7 @@ fn a_planform_continues_through_its_lattice_and_says_why_there_is_no_branch() {
         err.contains("no Hopf crossing of the lattice's quasi-steady motion"),
         "{err}"
     );
-    assert!(err.contains("least damped oscillatory growth rate is -"), "{err}");
+    assert!(err.contains("largest oscillatory growth rate is -"), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     let planform = fixture("delta80_sweep.toml");
     for (args, want) in [
