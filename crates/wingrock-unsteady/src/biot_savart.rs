@@ -54,6 +54,11 @@ trait Real:
     /// away, get there).
     const FLOOR: Self;
     fn sqrt(self) -> Self;
+    /// $ab + c$: unfused in `f64`, so that the double-precision sums keep the rounding they have
+    /// always had (the generated validation tables are double precision); fused in `f32`, one
+    /// rounding instead of two and one instruction instead of two in the AVX2 loop, and `mul_add`
+    /// rounds exactly as the hardware instruction does, so the two copies still agree bit for bit.
+    fn fma(self, b: Self, c: Self) -> Self;
 }
 
 impl Real for f64 {
@@ -63,6 +68,10 @@ impl Real for f64 {
     fn sqrt(self) -> Self {
         f64::sqrt(self)
     }
+    #[inline(always)]
+    fn fma(self, b: Self, c: Self) -> Self {
+        self * b + c
+    }
 }
 
 impl Real for f32 {
@@ -71,6 +80,10 @@ impl Real for f32 {
     #[inline(always)]
     fn sqrt(self) -> Self {
         f32::sqrt(self)
+    }
+    #[inline(always)]
+    fn fma(self, b: Self, c: Self) -> Self {
+        self.mul_add(b, c)
     }
 }
 
@@ -82,23 +95,24 @@ impl Real for f32 {
 fn one<T: Real>(p: [T; 3], ax: T, ay: T, az: T, dx: T, dy: T, dz: T, ct: T, g: T) -> (T, [T; 3]) {
     let r1 = [p[0] - ax, p[1] - ay, p[2] - az];
     let r2 = [r1[0] - dx, r1[1] - dy, r1[2] - dz];
+    // a b − c as fma(a, b, −c): the negation is exact, so unfused it is the plain difference
     let c = [
-        r1[1] * r2[2] - r1[2] * r2[1],
-        r1[2] * r2[0] - r1[0] * r2[2],
-        r1[0] * r2[1] - r1[1] * r2[0],
+        r1[1].fma(r2[2], T::ZERO - r1[2] * r2[1]),
+        r1[2].fma(r2[0], T::ZERO - r1[0] * r2[2]),
+        r1[0].fma(r2[1], T::ZERO - r1[1] * r2[0]),
     ];
-    let n1 = (r1[0] * r1[0] + r1[1] * r1[1] + r1[2] * r1[2]).sqrt();
-    let n2 = (r2[0] * r2[0] + r2[1] * r2[1] + r2[2] * r2[2]).sqrt();
-    let c2 = c[0] * c[0] + c[1] * c[1] + c[2] * c[2];
+    let n1 = r1[2].fma(r1[2], r1[1].fma(r1[1], r1[0] * r1[0])).sqrt();
+    let n2 = r2[2].fma(r2[2], r2[1].fma(r2[1], r2[0] * r2[0])).sqrt();
+    let c2 = c[2].fma(c[2], c[1].fma(c[1], c[0] * c[0]));
     // with ct = 0 this is c2 itself; one square root either way keeps the lanes branch-free
-    let den = (c2 * c2 + ct).sqrt();
-    let dot1 = dx * r1[0] + dy * r1[1] + dz * r1[2];
-    let dot2 = dx * r2[0] + dy * r2[1] + dz * r2[2];
+    let den = c2.fma(c2, ct).sqrt();
+    let dot1 = dz.fma(r1[2], dy.fma(r1[1], dx * r1[0]));
+    let dot2 = dz.fma(r2[2], dy.fma(r2[1], dx * r2[0]));
     // r0·(r1/|r1| − r2/|r2|)/den over one division; n1 n2 = 0 only on the line, where c = 0
     // too: the select keeps the sum finite
     let q = n1 * n2 * den;
     let k = if q > T::FLOOR {
-        g * (dot1 * n2 - dot2 * n1) / q
+        g * dot1.fma(n2, T::ZERO - dot2 * n1) / q
     } else {
         T::ZERO
     };
@@ -113,8 +127,8 @@ fn one<T: Real>(p: [T; 3], ax: T, ay: T, az: T, dx: T, dy: T, dz: T, ct: T, g: T
 /// To be expanded only inside a function compiled with the `avx2` target feature.
 macro_rules! avx2_lane_sums {
     ($s:expr, $p:expr, $t:ty, $lanes:expr, $floor:expr, $set1:ident, $setzero:ident, $loadu:ident,
-     $storeu:ident, $add:ident, $sub:ident, $mul:ident, $sqrt:ident, $div:ident, $and:ident,
-     $cmp:ident) => {{
+     $storeu:ident, $add:ident, $sub:ident, $mul:ident, $fmadd:ident, $fmsub:ident, $sqrt:ident,
+     $div:ident, $and:ident, $cmp:ident) => {{
         use std::arch::x86_64::*;
         let (s, p) = ($s, $p);
         let n = s.gamma.len();
@@ -125,7 +139,8 @@ macro_rules! avx2_lane_sums {
         let (px, py, pz) = ($set1(p[0]), $set1(p[1]), $set1(p[2]));
         let floor = $set1($floor);
         let (mut sx, mut sy, mut sz) = ($setzero(), $setzero(), $setzero());
-        let (add, sub, mul) = ($add, $sub, $mul);
+        let (sub, mul) = ($sub, $mul);
+        let _ = $add;
         let mut base = 0;
         while base < full {
             // SAFETY: base + lanes <= full <= n, the length of every slice
@@ -133,21 +148,22 @@ macro_rules! avx2_lane_sums {
             let (dxv, dyv, dzv) = (ld(dx), ld(dy), ld(dz));
             let (r1x, r1y, r1z) = (sub(px, ld(ax)), sub(py, ld(ay)), sub(pz, ld(az)));
             let (r2x, r2y, r2z) = (sub(r1x, dxv), sub(r1y, dyv), sub(r1z, dzv));
-            let cx = sub(mul(r1y, r2z), mul(r1z, r2y));
-            let cy = sub(mul(r1z, r2x), mul(r1x, r2z));
-            let cz = sub(mul(r1x, r2y), mul(r1y, r2x));
-            let n1 = $sqrt(add(add(mul(r1x, r1x), mul(r1y, r1y)), mul(r1z, r1z)));
-            let n2 = $sqrt(add(add(mul(r2x, r2x), mul(r2y, r2y)), mul(r2z, r2z)));
-            let c2 = add(add(mul(cx, cx), mul(cy, cy)), mul(cz, cz));
-            let den = $sqrt(add(mul(c2, c2), ld(ct)));
-            let dot1 = add(add(mul(dxv, r1x), mul(dyv, r1y)), mul(dzv, r1z));
-            let dot2 = add(add(mul(dxv, r2x), mul(dyv, r2y)), mul(dzv, r2z));
+            let (fm, fs) = ($fmadd, $fmsub);
+            let cx = fs(r1y, r2z, mul(r1z, r2y));
+            let cy = fs(r1z, r2x, mul(r1x, r2z));
+            let cz = fs(r1x, r2y, mul(r1y, r2x));
+            let n1 = $sqrt(fm(r1z, r1z, fm(r1y, r1y, mul(r1x, r1x))));
+            let n2 = $sqrt(fm(r2z, r2z, fm(r2y, r2y, mul(r2x, r2x))));
+            let c2 = fm(cz, cz, fm(cy, cy, mul(cx, cx)));
+            let den = $sqrt(fm(c2, c2, ld(ct)));
+            let dot1 = fm(dzv, r1z, fm(dyv, r1y, mul(dxv, r1x)));
+            let dot2 = fm(dzv, r2z, fm(dyv, r2y, mul(dxv, r2x)));
             let q = mul(mul(n1, n2), den);
-            let raw = $div(mul(ld(g), sub(mul(dot1, n2), mul(dot2, n1))), q);
+            let raw = $div(mul(ld(g), fs(dot1, n2, mul(dot2, n1))), q);
             let k = $and(raw, $cmp::<_CMP_GT_OQ>(q, floor));
-            sx = add(sx, mul(k, cx));
-            sy = add(sy, mul(k, cy));
-            sz = add(sz, mul(k, cz));
+            sx = fm(k, cx, sx);
+            sy = fm(k, cy, sy);
+            sz = fm(k, cz, sz);
             base += $lanes;
         }
         let mut acc = [[0.0 as $t; $lanes]; 3];
@@ -167,6 +183,32 @@ macro_rules! avx2_lane_sums {
 #[inline]
 fn wide_lanes() -> bool {
     std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")
+}
+
+/// $ab + c$ in `f64` lanes without fusing (the double-precision loop's historical rounding).
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn unfused_madd_pd(
+    a: std::arch::x86_64::__m256d,
+    b: std::arch::x86_64::__m256d,
+    c: std::arch::x86_64::__m256d,
+) -> std::arch::x86_64::__m256d {
+    use std::arch::x86_64::*;
+    _mm256_add_pd(_mm256_mul_pd(a, b), c)
+}
+
+/// $ab - c$ in `f64` lanes without fusing.
+#[cfg(target_arch = "x86_64")]
+#[inline]
+#[target_feature(enable = "avx2,fma")]
+fn unfused_msub_pd(
+    a: std::arch::x86_64::__m256d,
+    b: std::arch::x86_64::__m256d,
+    c: std::arch::x86_64::__m256d,
+) -> std::arch::x86_64::__m256d {
+    use std::arch::x86_64::*;
+    _mm256_sub_pd(_mm256_mul_pd(a, b), c)
 }
 
 /// A set of straight vortex segments with one core radius, as flat arrays.
@@ -289,6 +331,8 @@ impl SegmentSet {
             _mm256_add_pd,
             _mm256_sub_pd,
             _mm256_mul_pd,
+            unfused_madd_pd,
+            unfused_msub_pd,
             _mm256_sqrt_pd,
             _mm256_div_pd,
             _mm256_and_pd,
@@ -328,9 +372,9 @@ impl SegmentSet {
                 c[2][l] = cc[2];
             }
             for l in 0..LANES {
-                acc[0][l] += k[l] * c[0][l];
-                acc[1][l] += k[l] * c[1][l];
-                acc[2][l] += k[l] * c[2][l];
+                acc[0][l] = k[l].fma(c[0][l], acc[0][l]);
+                acc[1][l] = k[l].fma(c[1][l], acc[1][l]);
+                acc[2][l] = k[l].fma(c[2][l], acc[2][l]);
             }
             base += LANES;
         }
@@ -352,9 +396,9 @@ fn tail_and_total(
 ) -> [f64; 3] {
     for i in full..g.len() {
         let (kk, cc) = one(p, a.0[i], a.1[i], a.2[i], d.0[i], d.1[i], d.2[i], ct[i], g[i]);
-        acc[0][0] += kk * cc[0];
-        acc[1][0] += kk * cc[1];
-        acc[2][0] += kk * cc[2];
+        acc[0][0] = kk.fma(cc[0], acc[0][0]);
+        acc[1][0] = kk.fma(cc[1], acc[1][0]);
+        acc[2][0] = kk.fma(cc[2], acc[2][0]);
     }
     let sum = |a: &[f64; LANES]| a.iter().sum::<f64>();
     [INV_4PI * sum(&acc[0]), INV_4PI * sum(&acc[1]), INV_4PI * sum(&acc[2])]
@@ -434,8 +478,8 @@ impl SingleSegmentSet {
         self.velocity_at_baseline(p)
     }
 
-    /// [`Self::velocity_at`] in AVX2 registers, eight segments per instruction, no fused
-    /// multiply-add.
+    /// [`Self::velocity_at`] in AVX2 registers, eight segments per instruction, with the fused
+    /// multiply-adds of [`one`] in `f32`.
     ///
     /// # Safety
     /// The processor must support AVX2 and FMA.
@@ -457,6 +501,8 @@ impl SingleSegmentSet {
             _mm256_add_ps,
             _mm256_sub_ps,
             _mm256_mul_ps,
+            _mm256_fmadd_ps,
+            _mm256_fmsub_ps,
             _mm256_sqrt_ps,
             _mm256_div_ps,
             _mm256_and_ps,
@@ -476,9 +522,9 @@ impl SingleSegmentSet {
             for l in 0..SINGLE_LANES {
                 let i = base + l;
                 let (k, c) = self.one(p, i);
-                acc[0][l] += k * c[0];
-                acc[1][l] += k * c[1];
-                acc[2][l] += k * c[2];
+                acc[0][l] = k.fma(c[0], acc[0][l]);
+                acc[1][l] = k.fma(c[1], acc[1][l]);
+                acc[2][l] = k.fma(c[2], acc[2][l]);
             }
             base += SINGLE_LANES;
         }
@@ -505,9 +551,9 @@ impl SingleSegmentSet {
     fn tail_and_total(&self, p: [f32; 3], full: usize, mut acc: [[f32; SINGLE_LANES]; 3]) -> [f64; 3] {
         for i in full..self.gamma.len() {
             let (k, c) = self.one(p, i);
-            acc[0][0] += k * c[0];
-            acc[1][0] += k * c[1];
-            acc[2][0] += k * c[2];
+            acc[0][0] = k.fma(c[0], acc[0][0]);
+            acc[1][0] = k.fma(c[1], acc[1][0]);
+            acc[2][0] = k.fma(c[2], acc[2][0]);
         }
         let sum = |a: &[f32; SINGLE_LANES]| a.iter().map(|&v| v as f64).sum::<f64>();
         [INV_4PI * sum(&acc[0]), INV_4PI * sum(&acc[1]), INV_4PI * sum(&acc[2])]
