@@ -661,31 +661,30 @@ fn continue_geometry(
         spec.options.outer.kinematics,
     )
     .map_err(|e| at(&e))?;
-    // the theory's cycles start branches: cheap (the sweep of a planform takes well under a second)
+    // the theory's own sweep: cheap (a planform's takes well under a second)
     let result = wingrock_sweep::run(spec, &wingrock_sweep::Silent).map_err(|e| at(&e))?;
-    let starts: Vec<CycleStart> = result
+    // the sweep's converged cycles in the range: branch starts, and the theory drawn beside
+    let cycles: Vec<(f64, &wingrock_solver::LimitCycle)> = result
         .points
         .iter()
         .filter(|q| q.configuration == 0 && q.flight == 0 && range.lo <= q.alpha && q.alpha <= range.hi)
-        .filter_map(|q| {
-            q.cycle().map(|c| CycleStart {
-                parameter: q.alpha,
-                amplitude_guess: c.amplitude,
-            })
+        .filter_map(|q| q.cycle().map(|c| (q.alpha, c)))
+        .collect();
+    let starts: Vec<CycleStart> = cycles
+        .iter()
+        .map(|&(alpha, c)| CycleStart {
+            parameter: alpha,
+            amplitude_guess: c.amplitude,
         })
         .collect();
     let mut d = diagram(&family, &range, &starts, &ContinuationOptions::default()).map_err(|e| at(&e))?;
-    let theory: Vec<FirstOrderCycle> = result
-        .points
+    let theory: Vec<FirstOrderCycle> = cycles
         .iter()
-        .filter(|q| q.configuration == 0 && q.flight == 0 && range.lo <= q.alpha && q.alpha <= range.hi)
-        .filter_map(|q| {
-            q.cycle().map(|c| FirstOrderCycle {
-                parameter: q.alpha,
-                amplitude: c.amplitude,
-                period: c.period,
-                stable: c.stable,
-            })
+        .map(|&(alpha, c)| FirstOrderCycle {
+            parameter: alpha,
+            amplitude: c.amplitude,
+            period: c.period,
+            stable: c.stable,
         })
         .collect();
     if !theory.is_empty() {
