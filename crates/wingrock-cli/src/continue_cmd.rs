@@ -724,7 +724,7 @@ fn continue_geometry(
         };
         let failed = match d.failed_starts.first() {
             Some(f) => format!(
-                "; {} start(s) from the sweep's cycles failed, the first: {f}",
+                "; {} branch start(s) failed, the first: {f}",
                 d.failed_starts.len()
             ),
             None => String::new(),
