@@ -472,13 +472,15 @@ pub fn continue_cmd(
     if let Ok(wingrock_case::RollCase::Polynomial(_)) = wingrock_case::RollCase::parse(&text, "continue", "continue") {
         return continue_polynomial(path, parameter, from, to, out, json);
     }
-    if let Ok(sc) = wingrock_case::SweepCase::parse(&text, "continue")
+    // a case with an [unsteady] table is the unsteady lattice's, even when it also reads as a
+    // planform sweep
+    let unsteady_case = wingrock_case::CaseDocument::parse(&text).is_ok_and(|d| d.sections().contains(&"[unsteady]"));
+    if !unsteady_case
+        && let Ok(sc) = wingrock_case::SweepCase::parse(&text, "continue")
         && sc.aero == wingrock_case::AeroKind::Geometry
-        && !wingrock_case::CaseDocument::parse(&text).is_ok_and(|d| d.sections().contains(&"[unsteady]"))
     {
         return continue_geometry(path, &sc, parameter, from, to, out, json);
     }
-    let unsteady_case = wingrock_case::CaseDocument::parse(&text).is_ok_and(|d| d.sections().contains(&"[unsteady]"));
     if unsteady_case || matches!(wingrock_case::UnsteadySweep::detect(&text), Ok(Some(_))) {
         return Err(format!(
             "{}: an unsteady-lattice case continues through its identified derivatives: `wingrock identify {} --out DIR` writes DIR/identified.toml, a table against alpha that `wingrock continue` takes",
@@ -723,10 +725,7 @@ fn continue_geometry(
             String::new()
         };
         let failed = match d.failed_starts.first() {
-            Some(f) => format!(
-                "; {} branch start(s) failed, the first: {f}",
-                d.failed_starts.len()
-            ),
+            Some(f) => format!("; {} branch start(s) failed, the first: {f}", d.failed_starts.len()),
             None => String::new(),
         };
         let hopf: Vec<String> = d

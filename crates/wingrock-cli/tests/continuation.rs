@@ -2,6 +2,18 @@
 
 use crate::support::{fixture, num, run, run_json, temp_case};
 
+/// Run `wingrock continue CASE ARGS…`, assert that it fails with one line on stderr, and return
+/// that line.
+fn one_line_error(case: &std::path::Path, args: &[&str]) -> String {
+    let mut a = vec!["continue", case.to_str().unwrap()];
+    a.extend(args.iter().copied());
+    let o = run(&a);
+    assert!(!o.status.success(), "{a:?}");
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(err.trim_end().lines().count(), 1, "{a:?}: {err}");
+    err
+}
+
 #[test]
 fn json_contract_of_a_one_dof_branch_in_cl_p0() {
     let f = fixture("delta80_derivatives.toml");
@@ -119,13 +131,8 @@ fn bad_parameters_are_one_line_errors() {
             "no branch",
         ),
     ] {
-        let mut a = vec!["continue", f.to_str().unwrap()];
-        a.extend(args.iter().copied());
-        let o = run(&a);
-        assert!(!o.status.success(), "{a:?}");
-        let err = String::from_utf8(o.stderr).unwrap();
-        assert!(err.contains(want), "{a:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        let err = one_line_error(&f, &args);
+        assert!(err.contains(want), "{args:?}: {err}");
     }
     let bad = temp_case("continue-bad", "units = \"US\"\n");
     let o = run(&["continue", bad.to_str().unwrap(), "--parameter", "Cl_p0"]);
@@ -163,13 +170,8 @@ fn a_derivative_table_continues_in_alpha_through_its_nodes() {
         (vec!["--parameter", "Cl_p0"], "expected alpha_deg"),
         (vec!["--parameter", "alpha_deg", "--to", "50"], "--to"),
     ] {
-        let mut a = vec!["continue", f.to_str().unwrap()];
-        a.extend(args.iter().copied());
-        let o = run(&a);
-        assert!(!o.status.success(), "{a:?}");
-        let err = String::from_utf8(o.stderr).unwrap();
-        assert!(err.contains(want), "{a:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        let err = one_line_error(&f, &args);
+        assert!(err.contains(want), "{args:?}: {err}");
     }
 }
 
@@ -179,21 +181,13 @@ fn a_derivative_table_continues_in_alpha_through_its_nodes() {
 /// with the trim's least damped growth rate. An unsteady case is pointed to `identify`.
 #[test]
 fn a_planform_continues_through_its_lattice_and_says_why_there_is_no_branch() {
-    let o = run(&[
-        "continue",
-        fixture("delta80_sweep.toml").to_str().unwrap(),
-        "--parameter",
-        "alpha_deg",
-    ]);
-    assert!(!o.status.success());
-    let err = String::from_utf8(o.stderr).unwrap();
+    let planform = fixture("delta80_sweep.toml");
+    let err = one_line_error(&planform, &["--parameter", "alpha_deg"]);
     assert!(
         err.contains("no Hopf crossing of the lattice's quasi-steady motion"),
         "{err}"
     );
     assert!(err.contains("largest oscillatory growth rate is -"), "{err}");
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
-    let planform = fixture("delta80_sweep.toml");
     for (args, want) in [
         (vec!["--parameter", "Cl_p0"], "expected alpha_deg for a [geometry] case"),
         (
@@ -201,21 +195,12 @@ fn a_planform_continues_through_its_lattice_and_says_why_there_is_no_branch() {
             "--from/--to",
         ),
     ] {
-        let mut a = vec!["continue", planform.to_str().unwrap()];
-        a.extend(args.iter().copied());
-        let o = run(&a);
-        assert!(!o.status.success(), "{a:?}");
-        let err = String::from_utf8(o.stderr).unwrap();
-        assert!(err.contains(want), "{a:?}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        let err = one_line_error(&planform, &args);
+        assert!(err.contains(want), "{args:?}: {err}");
     }
     for f in ["delta80_unsteady.toml", "delta80_unsteady_sweep.toml"] {
-        let path = fixture(f);
-        let o = run(&["continue", path.to_str().unwrap(), "--parameter", "alpha_deg"]);
-        assert!(!o.status.success());
-        let err = String::from_utf8(o.stderr).unwrap();
+        let err = one_line_error(&fixture(f), &["--parameter", "alpha_deg"]);
         assert!(err.contains("wingrock identify"), "{f}: {err}");
-        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     }
 }
 
@@ -268,10 +253,7 @@ fn a_polynomial_case_continues_in_its_own_coefficient() {
 #[test]
 fn a_polynomial_case_refuses_a_parameter_it_does_not_have() {
     let f = fixture("nayfeh1989_delta80_alpha25.toml");
-    let o = run(&["continue", f.to_str().unwrap(), "--parameter", "Cl_p0"]);
-    assert!(!o.status.success());
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    let err = one_line_error(&f, &["--parameter", "Cl_p0"]);
     assert!(
         err.contains("Cl_p0") && err.contains("a1, a2, a3, a4, a5, C1, C2"),
         "{err}"

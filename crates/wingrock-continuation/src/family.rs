@@ -84,6 +84,29 @@ fn oscillatory_growth(s: &LinearStability) -> Option<f64> {
         .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))))
 }
 
+/// The number of 3-DOF section coordinates of `m` and the index of the amplitude coordinate.
+fn section_shape_3dof<M: LateralModel + ?Sized>(m: &M) -> (usize, usize) {
+    let (sec, amp) = section_coordinates_3dof(m);
+    (sec.len(), sec.iter().position(|&i| i == amp).unwrap_or(0))
+}
+
+/// The 3-DOF section coordinates of an orbit's `initial_state` $[\beta, \varphi, p, \psi, \dot\psi]$
+/// (the reduced index 3, $\dot\psi$, is its element 4).
+fn section_point_3dof<M: LateralModel + ?Sized>(m: &M, orbit: &PeriodicOrbit) -> Vec<f64> {
+    let (sec, _) = section_coordinates_3dof(m);
+    let y = &orbit.initial_state;
+    sec.iter().map(|&i| if i == 3 { y[4] } else { y[i] }).collect()
+}
+
+/// A 3-DOF section point of roll amplitude `amplitude` near the trim: the in-phase sideslip of
+/// Eq. 12 (β ≈ Ȳ_p φ, the paper's start G_0); the corrector's Newton finds the true mode ratio
+/// (near the trim the map is linear).
+fn small_orbit_guess_3dof<M: LateralModel + ?Sized>(m: &M, amplitude: f64) -> Vec<f64> {
+    let (sec, _) = section_coordinates_3dof(m);
+    let z = [m.sideslip_per_roll() * amplitude, amplitude, 0.0, 0.0];
+    sec.iter().map(|&i| z[i]).collect()
+}
+
 /// A derivative-set [`Case`] with one [`Parameter`] free, 1-DOF (Eq. 5) or 3-DOF (Eqs. 12–14).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CaseFamily {
@@ -147,10 +170,7 @@ impl Family for CaseFamily {
     fn section(&self) -> (usize, usize) {
         match self.dof {
             Dof::One => (1, 0),
-            Dof::Three => {
-                let (sec, amp) = section_coordinates_3dof(&ThreeDof::from_case(&self.case, self.kinematics));
-                (sec.len(), sec.iter().position(|&i| i == amp).unwrap_or(0))
-            }
+            Dof::Three => section_shape_3dof(&ThreeDof::from_case(&self.case, self.kinematics)),
         }
     }
     fn section_map(&self, lambda: f64, u: &[f64]) -> Result<SectionMap, ContinuationError> {
@@ -174,25 +194,13 @@ impl Family for CaseFamily {
     fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
         match self.dof {
             Dof::One => vec![orbit.initial_state[0]],
-            Dof::Three => {
-                let (sec, _) = section_coordinates_3dof(&ThreeDof::from_case(&self.case, self.kinematics));
-                let y = &orbit.initial_state;
-                // initial_state is [β, φ, p, ψ, ψ̇]; the reduced index 3 (ψ̇) is y[4].
-                sec.iter().map(|&i| if i == 3 { y[4] } else { y[i] }).collect()
-            }
+            Dof::Three => section_point_3dof(&ThreeDof::from_case(&self.case, self.kinematics), orbit),
         }
     }
     fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
         match self.dof {
             Dof::One => Ok(vec![amplitude]),
-            Dof::Three => {
-                let m = self.three(lambda)?;
-                let (sec, _) = section_coordinates_3dof(&m);
-                // The in-phase sideslip of Eq. 12 (β ≈ Ȳ_p φ, the paper's start G_0); the
-                // corrector's Newton finds the true mode ratio (near the trim the map is linear).
-                let z = [m.barred.y_p * amplitude, amplitude, 0.0, 0.0];
-                Ok(sec.iter().map(|&i| z[i]).collect())
-            }
+            Dof::Three => Ok(small_orbit_guess_3dof(&self.three(lambda)?, amplitude)),
         }
     }
     fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {
@@ -406,11 +414,8 @@ impl<M: AerodynamicModel + ?Sized> Family for ModelAlphaFamily<'_, M> {
         self.flight.alpha_s
     }
     fn section(&self) -> (usize, usize) {
-        match self.lateral(self.flight.alpha_s) {
-            Ok(m) if self.dof == Dof::Three => {
-                let (sec, amp) = section_coordinates_3dof(&m);
-                (sec.len(), sec.iter().position(|&i| i == amp).unwrap_or(0))
-            }
+        match (self.dof, self.lateral(self.flight.alpha_s)) {
+            (Dof::Three, Ok(m)) => section_shape_3dof(&m),
             _ => (1, 0),
         }
     }
@@ -434,24 +439,14 @@ impl<M: AerodynamicModel + ?Sized> Family for ModelAlphaFamily<'_, M> {
     }
     fn section_point(&self, orbit: &PeriodicOrbit) -> Vec<f64> {
         match (self.dof, self.lateral(self.flight.alpha_s)) {
-            (Dof::Three, Ok(m)) => {
-                let (sec, _) = section_coordinates_3dof(&m);
-                let y = &orbit.initial_state;
-                // initial_state is [β, φ, p, ψ, ψ̇]; the reduced index 3 (ψ̇) is y[4]
-                sec.iter().map(|&i| if i == 3 { y[4] } else { y[i] }).collect()
-            }
+            (Dof::Three, Ok(m)) => section_point_3dof(&m, orbit),
             _ => vec![orbit.initial_state[0]],
         }
     }
     fn small_orbit_guess(&self, lambda: f64, amplitude: f64) -> Result<Vec<f64>, ContinuationError> {
         match self.dof {
             Dof::One => Ok(vec![amplitude]),
-            Dof::Three => {
-                let m = self.lateral(lambda)?;
-                let (sec, _) = section_coordinates_3dof(&m);
-                let z = [m.sideslip_per_roll() * amplitude, amplitude, 0.0, 0.0];
-                Ok(sec.iter().map(|&i| z[i]).collect())
-            }
+            Dof::Three => Ok(small_orbit_guess_3dof(&self.lateral(lambda)?, amplitude)),
         }
     }
     fn linear_growth(&self, lambda: f64) -> Result<Option<f64>, ContinuationError> {

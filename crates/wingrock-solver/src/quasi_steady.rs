@@ -141,35 +141,30 @@ impl<M: AerodynamicModel + ?Sized> RollModel for QuasiSteadyRoll<'_, M> {
     }
 }
 
-/// The module's 3-DOF equations over any [`AerodynamicModel`] (a [`LateralModel`]).
+/// The module's 3-DOF equations over any [`AerodynamicModel`] (a [`LateralModel`]): the
+/// [`QuasiSteadyRoll`] of the same inputs (model, α, $\bar q S b/I_{xx}$, $b/2V$, kinematics)
+/// plus the side-force, yaw and inertia-coupling scales.
 #[derive(Clone, Copy)]
 pub struct QuasiSteadyLateral<'a, M: ?Sized> {
-    model: &'a M,
-    alpha: f64,
-    sin_alpha: f64,
+    roll: QuasiSteadyRoll<'a, M>,
     cos_alpha: f64,
     /// $\bar q S/(mV)$, 1/s.
     side_scale: f64,
-    /// $\bar q S b/I_{xx}$ and $\bar q S b/I_{zz}$, s⁻².
-    roll_scale: f64,
+    /// $\bar q S b/I_{zz}$, s⁻².
     yaw_scale: f64,
     /// $I_{xz}/I_{xx}$, $I_{xz}/I_{zz}$ and $\bar I$.
     xz_over_xx: f64,
     xz_over_zz: f64,
     ibar: f64,
-    /// $b/2V$, s.
-    rate_scale: f64,
     /// $(g/V)\cos\theta$, 1/s.
     gravity: f64,
-    kinematics: Kinematics,
 }
 
 impl<M: AerodynamicModel + ?Sized> std::fmt::Debug for QuasiSteadyLateral<'_, M> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         f.debug_struct("QuasiSteadyLateral")
-            .field("alpha", &self.alpha)
+            .field("roll", &self.roll)
             .field("gravity", &self.gravity)
-            .field("kinematics", &self.kinematics)
             .finish_non_exhaustive()
     }
 }
@@ -209,22 +204,28 @@ impl<'a, M: AerodynamicModel + ?Sized> QuasiSteadyLateral<'a, M> {
         }
         let q = flight.dynamic_pressure();
         let (s, b) = (model.reference_area(), model.reference_span());
-        let (sa, ca) = flight.alpha_s.sin_cos();
         Ok(Self {
-            model,
-            alpha: roll.alpha,
-            sin_alpha: sa,
-            cos_alpha: ca,
+            roll,
+            cos_alpha: flight.alpha_s.cos(),
             side_scale: q * s / (mass.mass * flight.speed),
-            roll_scale: q * s * b / mass.ixx,
             yaw_scale: q * s * b / mass.izz,
             xz_over_xx: mass.ixz / mass.ixx,
             xz_over_zz: mass.ixz / mass.izz,
             ibar: 1.0 / det,
-            rate_scale: roll.rate_scale,
             gravity: flight.gravity / flight.speed * flight.theta.cos(),
-            kinematics,
         })
+    }
+
+    fn coefficients(&self, beta: f64, pbar: f64, rbar: f64) -> Option<wingrock_model::Coefficients> {
+        let r = &self.roll;
+        r.model
+            .coefficients(&AeroState {
+                alpha: r.alpha,
+                beta,
+                pbar,
+                rbar,
+            })
+            .ok()
     }
 }
 
@@ -232,22 +233,17 @@ impl<M: AerodynamicModel + ?Sized> LateralModel for QuasiSteadyLateral<'_, M> {
     /// The module's equations; NaN where the model has no answer.
     fn rhs_reduced(&self, z: &[f64; 4]) -> [f64; 4] {
         let [beta, phi, p, psi_dot] = *z;
-        let state = AeroState {
-            alpha: self.alpha,
-            beta,
-            pbar: p * self.rate_scale,
-            rbar: psi_dot * self.cos_alpha * self.rate_scale,
-        };
-        let Ok(c) = self.model.coefficients(&state) else {
+        let r = &self.roll;
+        let Some(c) = self.coefficients(beta, p * r.rate_scale, psi_dot * self.cos_alpha * r.rate_scale) else {
             return [f64::NAN; 4];
         };
-        let grav = match self.kinematics {
+        let grav = match r.kinematics {
             Kinematics::Paper => phi,
             Kinematics::Exact => phi.sin(),
         };
-        let (l, n) = (self.roll_scale * c.rolling_moment, self.yaw_scale * c.yawing_moment);
+        let (l, n) = (r.moment_scale * c.rolling_moment, self.yaw_scale * c.yawing_moment);
         [
-            self.side_scale * c.side_force + self.sin_alpha * p - self.cos_alpha * self.cos_alpha * psi_dot
+            self.side_scale * c.side_force + r.sin_alpha * p - self.cos_alpha * self.cos_alpha * psi_dot
                 + self.gravity * grav,
             p,
             self.ibar * (l + self.xz_over_xx * n),
@@ -257,17 +253,8 @@ impl<M: AerodynamicModel + ?Sized> LateralModel for QuasiSteadyLateral<'_, M> {
     fn sideslip_per_roll(&self) -> f64 {
         // Ȳ_p = Y_p + sin α from the model's side-force slope in p̄ at the trim
         let h = 1e-4;
-        let at = |pbar: f64| {
-            self.model
-                .coefficients(&AeroState {
-                    alpha: self.alpha,
-                    beta: 0.0,
-                    pbar,
-                    rbar: 0.0,
-                })
-                .map_or(0.0, |c| c.side_force)
-        };
-        self.side_scale * self.rate_scale * (at(h) - at(-h)) / (2.0 * h) + self.sin_alpha
+        let side = |pbar: f64| self.coefficients(0.0, pbar, 0.0).map_or(0.0, |c| c.side_force);
+        self.side_scale * self.roll.rate_scale * (side(h) - side(-h)) / (2.0 * h) + self.roll.sin_alpha
     }
     fn gravity_term(&self) -> f64 {
         self.gravity

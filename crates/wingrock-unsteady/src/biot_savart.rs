@@ -127,7 +127,7 @@ fn one<T: Real>(p: [T; 3], ax: T, ay: T, az: T, dx: T, dy: T, dz: T, ct: T, g: T
 /// To be expanded only inside a function compiled with the `avx2` target feature.
 macro_rules! avx2_lane_sums {
     ($s:expr, $p:expr, $t:ty, $lanes:expr, $floor:expr, $set1:ident, $setzero:ident, $loadu:ident,
-     $storeu:ident, $add:ident, $sub:ident, $mul:ident, $fmadd:ident, $fmsub:ident, $sqrt:ident,
+     $storeu:ident, $sub:ident, $mul:ident, $fmadd:ident, $fmsub:ident, $sqrt:ident,
      $div:ident, $and:ident, $cmp:ident) => {{
         use std::arch::x86_64::*;
         let (s, p) = ($s, $p);
@@ -140,7 +140,6 @@ macro_rules! avx2_lane_sums {
         let floor = $set1($floor);
         let (mut sx, mut sy, mut sz) = ($setzero(), $setzero(), $setzero());
         let (sub, mul) = ($sub, $mul);
-        let _ = $add;
         let mut base = 0;
         while base < full {
             // SAFETY: base + lanes <= full <= n, the length of every slice
@@ -328,7 +327,6 @@ impl SegmentSet {
             _mm256_setzero_pd,
             _mm256_loadu_pd,
             _mm256_storeu_pd,
-            _mm256_add_pd,
             _mm256_sub_pd,
             _mm256_mul_pd,
             unfused_madd_pd,
@@ -498,7 +496,6 @@ impl SingleSegmentSet {
             _mm256_setzero_ps,
             _mm256_loadu_ps,
             _mm256_storeu_ps,
-            _mm256_add_ps,
             _mm256_sub_ps,
             _mm256_mul_ps,
             _mm256_fmadd_ps,
