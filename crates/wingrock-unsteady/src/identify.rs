@@ -312,9 +312,10 @@ pub fn derivative_table(points: &[(f64, IdentifiedDerivatives)]) -> wingrock_mod
 }
 
 impl UnsteadyLattice {
-    /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold for `cycles` cycles and
-    /// return the first harmonic of the last one (the phase origin shifted so that
-    /// $\phi = A\cos$, as in the module docs).
+    /// Run a forced roll $\phi = A\sin\Omega t$ after the default hold and return the first
+    /// harmonic of the last cosine-phase period that ends within `cycles` cycles (the phase
+    /// origin shifted so that $\phi = A\cos$, as in the module docs). The run stops at that
+    /// period's end, three quarters of a period short of `cycles` cycles.
     pub fn cycle_response(
         &self,
         amplitude: f64,
@@ -342,12 +343,16 @@ impl UnsteadyLattice {
             reduced_frequency,
             hold,
         });
-        let out = self.run(&motion, hold + cycles as f64 * period, None)?;
+        // φ = A sin Ωτ = A cos(Ωτ − π/2): the cosine phase starts a quarter period after a
+        // zero crossing; the last window of that phase that ends inside `cycles` periods
+        let t0 = hold + (cycles as f64 - 1.75) * period;
+        // the run stops one step after that window: the forced motion is prescribed and the
+        // lattice causal, so the window's samples are those of the full `cycles` periods,
+        // whose last three quarters of a period nothing reads
+        let dt = self.options().time_step;
+        let out = self.run(&motion, t0 + period + dt, None)?;
         let h = &out.history;
         let samples: Vec<(f64, f64)> = h.time.iter().zip(&h.coefficients).map(|(&t, c)| (t, c.Cl)).collect();
-        // φ = A sin Ωτ = A cos(Ωτ − π/2): the cosine phase starts a quarter period after a
-        // zero crossing; the last window of that phase that ends inside the run
-        let t0 = hold + (cycles as f64 - 1.75) * period;
         let (a1, b1) = first_harmonic(&samples, t0, omega);
         let sa = self.alpha().sin();
         let window: Vec<[f64; 3]> = (0..h.time.len())

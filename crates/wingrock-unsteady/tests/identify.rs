@@ -143,6 +143,42 @@ fn attached_forced_roll_stiffness_is_the_static_cl_beta() {
     );
 }
 
+/// The identification stops a forced roll at the end of the period it analyses. The motion is
+/// prescribed and the lattice causal, so its first harmonic must equal, bit for bit, the one
+/// taken from the same window of a run over the full `cycles` periods. Separated flow, so that
+/// both sheets and the leading-edge shedding are in the comparison. Exact equality: any
+/// dependence of the window on the run's end (a resampling, a different step count in the
+/// window) fails it.
+#[test]
+fn the_shortened_forced_roll_gives_the_full_runs_harmonic_bit_for_bit() {
+    use wingrock_unsteady::{ForcedRoll, Motion};
+    let opts = UnsteadyOptions {
+        time_step: 0.125,
+        wake_length: 2.0,
+        ..UnsteadyOptions::default()
+    };
+    let alpha = 20f64.to_radians();
+    let lattice = UnsteadyLattice::new(&delta80(), &spec(4), alpha, opts).unwrap();
+    let (a, k, cycles) = (5f64.to_radians(), 0.1, 2usize);
+    let r = lattice.cycle_response(a, k, cycles).unwrap();
+    let (_, b, _) = lattice.lattice().reference();
+    let omega = 2.0 * k / b;
+    let period = 2.0 * std::f64::consts::PI / omega;
+    let hold = 5.0;
+    let motion = Motion::ForcedRoll(ForcedRoll {
+        phi0: 0.0,
+        amplitude: a,
+        reduced_frequency: k,
+        hold,
+    });
+    let out = lattice.run(&motion, hold + cycles as f64 * period, None).unwrap();
+    let h = &out.history;
+    let samples: Vec<(f64, f64)> = h.time.iter().zip(&h.coefficients).map(|(&t, c)| (t, c.Cl)).collect();
+    let (a1, b1) = first_harmonic(&samples, hold + (cycles as f64 - 1.75) * period, omega);
+    assert_eq!(r.cl_beta_equivalent, a1 / (a * alpha.sin()));
+    assert_eq!(r.cl_p_equivalent, b1 / (-a * k));
+}
+
 /// The describing-function cycle is Eq. 9. Restated dimensionally (docs/theory.md §2.1:
 /// L_β = q̄Sb C_lβ/I_xx, L_p0 = q̄Sb C_lp0 (b/2V)/I_xx, L_pβ likewise, L_pp = q̄Sb C_lpp (b/2V)²/I_xx;
 /// Ω² = −L_β sin α, A = −L_p0 / (4/3π L_pβ sin α + 8/3π L_pp Ω)), the two unit paths must agree to
