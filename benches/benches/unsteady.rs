@@ -21,14 +21,19 @@ fn delta80() -> Geometry {
 }
 
 /// A march with its wake developed to `rows` rows (`rows` x 32 rings on the 8 x 8 lattice), its
-/// wake convected in `precision`.
-fn developed_in(rows: usize, precision: Precision) -> (UnsteadyLattice, wingrock_unsteady::March, Motion) {
+/// wake convected in `precision` and its influence at the control points summed in `influence`.
+fn developed_in(
+    rows: usize,
+    precision: Precision,
+    influence: Precision,
+) -> (UnsteadyLattice, wingrock_unsteady::March, Motion) {
     let dt = 0.0625;
     let options = UnsteadyOptions {
         time_step: dt,
         wake_length: rows as f64 * dt,
         max_wake_rings: 1_000_000,
         wake_convection: precision,
+        wake_influence: influence,
         ..UnsteadyOptions::default()
     };
     let lattice = UnsteadyLattice::new(
@@ -46,9 +51,10 @@ fn developed_in(rows: usize, precision: Precision) -> (UnsteadyLattice, wingrock
     (lattice, march, motion)
 }
 
-/// [`developed_in`] at the default precision.
+/// [`developed_in`] at the default precisions.
 fn developed(rows: usize) -> (UnsteadyLattice, wingrock_unsteady::March, Motion) {
-    developed_in(rows, UnsteadyOptions::default().wake_convection)
+    let d = UnsteadyOptions::default();
+    developed_in(rows, d.wake_convection, d.wake_influence)
 }
 
 pub fn benches(c: &mut Criterion) {
@@ -62,7 +68,7 @@ pub fn benches(c: &mut Criterion) {
             BatchSize::LargeInput,
         )
     });
-    let (lattice_f64, march_f64, _) = developed_in(48, Precision::Double);
+    let (lattice_f64, march_f64, _) = developed_in(48, Precision::Double, Precision::Double);
     g.bench_function("one step, 2x8x8 rings, 1536 wake rings, f64 convection", |b| {
         b.iter_batched(
             || march_f64.clone(),
@@ -70,7 +76,23 @@ pub fn benches(c: &mut Criterion) {
             BatchSize::LargeInput,
         )
     });
-    for rings in [512usize, 1024, 2048, 4096, 8192] {
+    // the fast sweep fixtures' settings: the influence in f32 too, at the default wake and at
+    // their 1.5 c_r (768 rings)
+    for rings in [1536usize, 768] {
+        let (lattice_f32, march_f32, _) = developed_in(rings / 32, Precision::Single, Precision::Single);
+        g.bench_with_input(
+            BenchmarkId::new("one step, f32 influence, by wake rings", rings),
+            &rings,
+            |b, _| {
+                b.iter_batched(
+                    || march_f32.clone(),
+                    |mut m| black_box(lattice_f32.step(&mut m, &motion).expect("step")),
+                    BatchSize::LargeInput,
+                )
+            },
+        );
+    }
+    for rings in [512usize, 768, 1024, 2048, 4096, 8192] {
         let (lattice, march, motion) = developed(rings / 32);
         g.bench_with_input(BenchmarkId::new("one step by wake rings", rings), &rings, |b, _| {
             b.iter_batched(

@@ -251,6 +251,8 @@ pub(crate) struct UnsteadyTable {
     pub(crate) core_fraction: Option<f64>,
     pub(crate) far_wake: Option<String>,
     pub(crate) wake_convection: Option<String>,
+    /// `"double"` (default) or `"single"`: the wake's influence at control points and midpoints.
+    pub(crate) wake_influence: Option<String>,
     pub(crate) kutta: Option<String>,
     /// `"attached"` (default) or `"shed"`: the leading-edge sheets at the apex.
     pub(crate) apex: Option<String>,

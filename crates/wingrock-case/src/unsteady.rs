@@ -187,6 +187,11 @@ impl UnsteadyCase {
             u.wake_convection.as_deref(),
             &[("single", Precision::Single), ("double", Precision::Double)],
         )?;
+        options.wake_influence = choice(
+            "unsteady.wake_influence",
+            u.wake_influence.as_deref(),
+            &[("double", Precision::Double), ("single", Precision::Single)],
+        )?;
         options.apex = choice(
             "unsteady.apex",
             u.apex.as_deref(),

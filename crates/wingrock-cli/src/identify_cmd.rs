@@ -275,6 +275,16 @@ fn failed_text(failed: &[(f64, String)]) -> String {
         .collect()
 }
 
+/// `identify --at-iterate[=START_DEG] [--spread H]`: where the average-conditions iteration
+/// starts, and the relative spread of its local design.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct AtIterate {
+    /// Start amplitude, deg; `None`: the fixed design's first-order cycle, capped at 60 deg.
+    pub start_deg: Option<f64>,
+    /// Relative spread h of the local design, A(1 ± h) and k(1 + h); `None`: the library's 0.2.
+    pub spread: Option<f64>,
+}
+
 /// Run the command; returns the text for stdout.
 pub fn identify(
     case: &Path,
@@ -282,7 +292,7 @@ pub fn identify(
     k_flag: Option<f64>,
     out_dir: Option<&Path>,
     json: bool,
-    at_iterate: Option<Option<f64>>,
+    at_iterate: Option<AtIterate>,
     observer: &dyn wingrock_sweep::Progress,
 ) -> Result<String, String> {
     let text = crate::case::read_case_text(case)?;
@@ -290,15 +300,24 @@ pub fn identify(
     let raw = IdentifySource::parse(&text).map_err(|e| at(e.to_string()))?;
     let alphas = raw.alphas_deg(alpha_flag).map_err(|e| at(e.to_string()))?;
     let k0 = k_flag.unwrap_or(DEFAULT_K0);
-    let (mut rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir, observer)?;
-    if let Some(start) = at_iterate {
-        let cap = 90.0 / (1.0 + iterate_options().spread);
-        if let Some(a) = start.filter(|a| !(a.is_finite() && *a > 0.0 && *a <= cap)) {
+    if let Some(it) = at_iterate {
+        if let Some(h) = it.spread.filter(|h| !(h.is_finite() && *h > 0.0 && *h < 0.5)) {
             return Err(at(format!(
-                "invalid --at-iterate = {a}: expected a start amplitude in deg within (0, {cap}] (the design rolls to 1.2 times it)"
+                "invalid --spread = {h}: expected a relative design spread in (0, 0.5)"
             )));
         }
-        iterate_rows(case, &text, &mut rows, k0, start, out_dir, observer)?;
+        let spread = iterate_options(it.spread).spread;
+        let cap = 90.0 / (1.0 + spread);
+        if let Some(a) = it.start_deg.filter(|a| !(a.is_finite() && *a > 0.0 && *a <= cap)) {
+            return Err(at(format!(
+                "invalid --at-iterate = {a}: expected a start amplitude in deg within (0, {cap}] (the design rolls to {} times it)",
+                1.0 + spread
+            )));
+        }
+    }
+    let (mut rows, failed) = identified_rows(case, &text, &alphas, k0, out_dir, observer)?;
+    if let Some(it) = at_iterate {
+        iterate_rows(case, &text, &mut rows, k0, it, out_dir, observer)?;
     }
     if let Some(dir) = out_dir {
         let p = dir.join("identified.toml");
@@ -323,8 +342,8 @@ pub fn identify(
         raw.name.as_deref().unwrap_or("unsteady case")
     );
     s.push_str(&rows_table(&rows));
-    if at_iterate.is_some() {
-        s.push_str(&iterate_table(&rows));
+    if let Some(it) = at_iterate {
+        s.push_str(&iterate_table(&rows, it.spread));
     }
     s.push_str(&failed_text(&failed));
     Ok(s)
@@ -374,11 +393,13 @@ struct IterateBrief {
 const ITERATE_START_CAP_DEG: f64 = 60.0;
 
 /// The iteration's settings: the library defaults (spread 0.2, 1 % tolerance, eight iterates),
-/// with the identification's cycles per run.
-fn iterate_options() -> IterateOptions {
+/// with the identification's cycles per run and the caller's spread where given.
+fn iterate_options(spread: Option<f64>) -> IterateOptions {
+    let d = IterateOptions::default();
     IterateOptions {
         cycles: CYCLES,
-        ..IterateOptions::default()
+        spread: spread.unwrap_or(d.spread),
+        ..d
     }
 }
 
@@ -389,13 +410,14 @@ fn iterate_rows(
     text: &str,
     rows: &mut [Row],
     k0: f64,
-    start_deg: Option<f64>,
+    at_iterate: AtIterate,
     out_dir: Option<&Path>,
     observer: &dyn wingrock_sweep::Progress,
 ) -> Result<(), String> {
     let cache_path = out_dir.map(|d| d.join("identified.json"));
     let stored = read_stored(cache_path.as_deref());
-    let opts = iterate_options();
+    let opts = iterate_options(at_iterate.spread);
+    let start_deg = at_iterate.start_deg;
     // a row whose iteration did not run: why, as `end` = {reason: "not_run"} and the note
     let empty = |note: String| IterateRow {
         end: serde_json::json!({"reason": "not_run"}),
@@ -548,9 +570,9 @@ fn iterate_rows(
     }
 }
 
-fn iterate_table(rows: &[Row]) -> String {
+fn iterate_table(rows: &[Row], spread: Option<f64>) -> String {
     let mut s = String::new();
-    let o = iterate_options();
+    let o = iterate_options(spread);
     let _ = writeln!(
         s,
         "average-conditions iteration (Eqs. 2-3 re-identified at each iterate (A, k) on A(1 +- {}), k(1 + {}); tolerance {} %):\n{:>7} {:>8} {:>4} {:>10} {:>9} {:>7} {:>9} {:>9} {:>9} {:>9}",
@@ -1098,7 +1120,7 @@ pub(crate) fn unsteady_sweep(
         }
     };
     if us.average_conditions
-        && let Err(e) = iterate_rows(path, text, &mut rows, DEFAULT_K0, None, out, observer)
+        && let Err(e) = iterate_rows(path, text, &mut rows, DEFAULT_K0, AtIterate::default(), out, observer)
     {
         observer.finish();
         return Err(e);
@@ -1186,7 +1208,7 @@ pub(crate) fn unsteady_sweep(
     if !json && !csv_out {
         report.text.push_str(&rows_table(&rows));
         if us.average_conditions {
-            report.text.push_str(&iterate_table(&rows));
+            report.text.push_str(&iterate_table(&rows, None));
         }
         report.text.push_str(&failed_text(&failed));
         if us.free_roll {
@@ -1302,7 +1324,7 @@ pub(crate) fn unsteady_shard(
                 text,
                 &mut rows,
                 DEFAULT_K0,
-                None,
+                AtIterate::default(),
                 Some(&cache_dir),
                 &wingrock_sweep::Silent,
             )?;

@@ -32,7 +32,7 @@ pub use commands::{SimulateLimits, predict, simulate};
 pub use continue_cmd::continue_cmd;
 pub use derivatives::{DerivativesInput, Format, derivatives};
 pub use failure::Failure;
-pub use identify_cmd::identify;
+pub use identify_cmd::{AtIterate, identify};
 pub use output::Report;
 pub use shard_cmd::{merge_dirs, sweep_shard};
 pub use unsteady_cmd::unsteady;

@@ -226,6 +226,10 @@ enum Command {
         /// alpha, cached in --out.
         #[arg(long = "at-iterate", value_name = "START_DEG", num_args = 0..=1, require_equals = true)]
         at_iterate: Option<Option<f64>>,
+        /// Relative spread h of the iteration's local design, A(1 +- h) and k(1 + h), in (0, 0.5)
+        /// (default 0.2); a smaller one keeps the forced rolls of a large cycle below 90 deg.
+        #[arg(long, requires = "at_iterate", allow_hyphen_values = true)]
+        spread: Option<f64>,
     },
     /// Bifurcation diagram: continue the exact limit cycle in one parameter from the Hopf point and
     /// from the case's cycles, with stability, folds and the first-order branches.
@@ -448,13 +452,14 @@ fn main() -> ExitCode {
             out,
             json,
             at_iterate,
+            spread,
         } => wingrock_cli::identify(
             &case,
             &alpha_deg,
             reduced_frequency,
             out.as_deref(),
             json,
-            at_iterate,
+            at_iterate.map(|start_deg| wingrock_cli::AtIterate { start_deg, spread }),
             &wingrock_cli::SilentProgress,
         )
         .map(Report::text)

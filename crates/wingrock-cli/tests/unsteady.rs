@@ -103,6 +103,7 @@ fn bad_input_is_one_line_naming_the_key() {
         ("unknown_key = 1\n", "unknown_key"),
         ("core_fraction = nan\n", "core_fraction"),
         ("wake_convection = \"half\"\n", "wake_convection"),
+        ("wake_influence = \"f16\"\n", "wake_influence"),
     ] {
         let text = format!("{SMALL}{extra}");
         let path = temp_case("unsteady_bad", &text);
@@ -129,6 +130,50 @@ fn the_fixtures_parse() {
         ]);
         let err = String::from_utf8_lossy(&o.stderr);
         assert!(err.contains("alpha_deg"), "{f}: {err}");
+    }
+}
+
+/// The fast sweep fixtures are their default twins with exactly two numerical settings changed
+/// (their headers and docs/unsteady.md say so, and the timing comparison there rests on it):
+/// every other key line is the same. Both parse: a spread out of range is then refused by name,
+/// before any forced roll runs, and so is a start whose design would roll past 90 deg at the
+/// given spread.
+#[test]
+fn the_fast_sweep_fixtures_differ_from_the_defaults_in_two_settings_only() {
+    let keys = |f: &str| -> Vec<String> {
+        std::fs::read_to_string(fixture(f))
+            .unwrap()
+            .lines()
+            .map(|l| l.split('#').next().unwrap().trim().to_string())
+            .filter(|l| !l.is_empty() && !l.starts_with("name ="))
+            .collect()
+    };
+    for w in ["80", "76"] {
+        let (d, f) = (
+            keys(&format!("delta{w}_unsteady_sweep.toml")),
+            keys(&format!("delta{w}_unsteady_sweep_fast.toml")),
+        );
+        let only_default: Vec<&String> = d.iter().filter(|l| !f.contains(l)).collect();
+        let only_fast: Vec<&String> = f.iter().filter(|l| !d.contains(l)).collect();
+        assert_eq!(only_default, ["wake_length = 3.0"], "delta{w}");
+        assert_eq!(
+            only_fast,
+            ["wake_length = 1.5", "wake_influence = \"single\""],
+            "delta{w}"
+        );
+        let fast = fixture(&format!("delta{w}_unsteady_sweep_fast.toml"));
+        let fast = fast.to_str().unwrap();
+        for (extra, names) in [
+            (["--at-iterate=65", "--spread", "0.7"], "--spread = 0.7"),
+            (["--at-iterate=89", "--spread", "0.05"], "1.05 times"),
+        ] {
+            let o = run(&[&["identify", fast, "--alpha-deg", "35"][..], &extra[..]].concat());
+            assert!(!o.status.success());
+            let err = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(err.trim().lines().count(), 1, "{err}");
+            assert!(err.contains(names), "{err} should contain {names}");
+            assert!(o.stdout.is_empty());
+        }
     }
 }
 

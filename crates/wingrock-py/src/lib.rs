@@ -559,10 +559,11 @@ fn looks_like_input(message: &str) -> bool {
 /// on a rerun) and `identified.toml` (the derivative table for `sweep`). `at_iterate` runs the
 /// paper's outer iteration with the derivatives re-identified at each iterate (`identify
 /// --at-iterate`): `True` from the fixed design's cycle, a float from that start amplitude in
-/// degrees; each dict then has `average_conditions`. Ctrl-C stops the forced roll that is
+/// degrees; each dict then has `average_conditions`. `spread` (with `at_iterate`) is the
+/// relative spread h of the iteration's local design, A(1 ± h) and k(1 + h), default 0.2. Ctrl-C stops the forced roll that is
 /// running within one time step and raises `KeyboardInterrupt`; the cancelled angle is not cached.
 #[pyfunction]
-#[pyo3(signature = (case, *, alpha_deg = None, reduced_frequency = None, out = None, at_iterate = None))]
+#[pyo3(signature = (case, *, alpha_deg = None, reduced_frequency = None, out = None, at_iterate = None, spread = None))]
 fn identify(
     py: Python<'_>,
     case: &Bound<'_, PyAny>,
@@ -570,15 +571,22 @@ fn identify(
     reduced_frequency: Option<f64>,
     out: Option<PathBuf>,
     at_iterate: Option<&Bound<'_, PyAny>>,
+    spread: Option<f64>,
 ) -> PyResult<Py<PyAny>> {
     // None or False: no iteration; True: from the fixed design; a number: from that start
-    let at_iterate: Option<Option<f64>> = match at_iterate {
+    let start: Option<Option<f64>> = match at_iterate {
         None => None,
         Some(v) if v.is_instance_of::<pyo3::types::PyBool>() => v.extract::<bool>()?.then_some(None),
         Some(v) => Some(Some(v.extract::<f64>().map_err(|_| {
             PyTypeError::new_err("at_iterate: expected True, False or a start amplitude in deg (a float)")
         })?)),
     };
+    if start.is_none() && spread.is_some() {
+        return Err(PyTypeError::new_err(
+            "spread: the local design's spread of the average-conditions iteration needs at_iterate",
+        ));
+    }
+    let at_iterate = start.map(|start_deg| wingrock_cli::AtIterate { start_deg, spread });
     let path: PathBuf = match case.cast::<PyString>() {
         Ok(s) if Path::new(&*s.to_cow()?).is_file() => PathBuf::from(&*s.to_cow()?),
         Ok(_) => {

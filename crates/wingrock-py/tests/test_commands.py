@@ -199,3 +199,10 @@ def test_identify_at_iterate_is_the_cli_json(tmp_path):
         wingrock.identify(path, alpha_deg=20.0, at_iterate="yes")
     with pytest.raises(wingrock.CaseError, match="at-iterate"):
         wingrock.identify(path, alpha_deg=20.0, at_iterate=80.0)
+    # the spread: the CLI's --spread, checked before any forced roll, and only with at_iterate
+    with pytest.raises(wingrock.CaseError, match="spread = 0.7"):
+        wingrock.identify(path, alpha_deg=20.0, at_iterate=20.0, spread=0.7)
+    with pytest.raises(TypeError, match="spread"):
+        wingrock.identify(path, alpha_deg=20.0, spread=0.05)
+    with pytest.raises(wingrock.CaseError, match="1.05 times"):
+        wingrock.identify(path, alpha_deg=20.0, at_iterate=89.0, spread=0.05)

@@ -49,6 +49,7 @@ fn sweep_lattice_on_rig() -> Result<(UnsteadyLattice, RollInertia), Box<dyn std:
         core_fraction: env("CF", 0.5),
         apex: apex(),
         wake_convection: precision(),
+        wake_influence: influence(),
         ..Default::default()
     };
     let ul = UnsteadyLattice::new(&g, &spec, env("ALPHA", 12.5).to_radians(), opts)?;
@@ -62,6 +63,15 @@ fn precision() -> Precision {
         Precision::Double
     } else {
         Precision::Single
+    }
+}
+
+/// `WINF=1`: the wake's influence at the control points and midpoints in `f32` too.
+fn influence() -> Precision {
+    if env("WINF", 0.0) > 0.5 {
+        Precision::Single
+    } else {
+        Precision::Double
     }
 }
 
@@ -211,6 +221,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 apex: apex(),
                 max_node_speed: env("MAXSPEED", 5.0),
                 wake_convection: precision(),
+                wake_influence: influence(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -272,6 +283,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     _ => Kutta::Explicit,
                 },
                 wake_convection: precision(),
+                wake_influence: influence(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;

@@ -99,6 +99,11 @@ pub struct UnsteadyOptions {
     pub max_sub_iterations: usize,
     /// Precision of the velocities that move the wake nodes (the $O(N^2)$ part of a step).
     pub wake_convection: Precision,
+    /// Precision of the wake's induced velocity at the control points and at the bound-segment
+    /// midpoints (the normal wash of the solve and the velocity of the loads), beyond the first
+    /// wake row, which stays in `f64`. `Double` by default, so that the documented results are
+    /// reproduced; `Single` makes a step about a quarter cheaper (docs/unsteady.md, "Sweeps").
+    pub wake_influence: Precision,
 }
 
 impl Default for UnsteadyOptions {
@@ -119,6 +124,7 @@ impl Default for UnsteadyOptions {
             // about twice as fast as `Double`, with an effect on the forced-roll damping far
             // below the lattice's own convergence error (docs/unsteady.md, "Choices")
             wake_convection: Precision::Single,
+            wake_influence: Precision::Double,
         }
     }
 }

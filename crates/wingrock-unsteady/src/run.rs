@@ -571,14 +571,20 @@ impl UnsteadyLattice {
                 .map(|(x, y)| [x[0] + y[0], x[1] + y[1], x[2] + y[2]])
                 .collect()
         };
-        let u_cp = add(
-            induced_velocities(&l.control, set, lines),
-            induced_velocities(&l.control, attached, &none),
-        );
-        let u_mid = add(
-            induced_velocities(&self.mid, set, lines),
-            induced_velocities(&self.mid, attached, &none),
-        );
+        let (u_cp_far, u_mid_far) = if self.options.wake_influence == Precision::Single {
+            scratch.wake_single.fill_from(set);
+            (
+                induced_velocities(&l.control, &scratch.wake_single, lines),
+                induced_velocities(&self.mid, &scratch.wake_single, lines),
+            )
+        } else {
+            (
+                induced_velocities(&l.control, set, lines),
+                induced_velocities(&self.mid, set, lines),
+            )
+        };
+        let u_cp = add(u_cp_far, induced_velocities(&l.control, attached, &none));
+        let u_mid = add(u_mid_far, induced_velocities(&self.mid, attached, &none));
         // the newest rings: unit influence on the control points joins the influence matrix in the
         // edge rings' columns (the implicit unsteady Kutta condition)
         let n = l.len();
@@ -1049,6 +1055,7 @@ struct Scratch {
     all: SegmentSet,
     all_single: SingleSegmentSet,
     wake: SegmentSet,
+    wake_single: SingleSegmentSet,
     attached: SegmentSet,
     lines: SemiInfiniteSet,
     targets: Vec<[f64; 3]>,
@@ -1060,6 +1067,7 @@ impl Scratch {
             all: SegmentSet::new(core),
             all_single: SingleSegmentSet::default(),
             wake: SegmentSet::new(core),
+            wake_single: SingleSegmentSet::default(),
             attached: SegmentSet::new(guard),
             lines: SemiInfiniteSet::new(core),
             targets: Vec::new(),

@@ -142,13 +142,54 @@ fn a_sheet_through_the_apex_has_a_rising_circulation() {
 /// precision unfit.
 #[test]
 fn single_precision_convection_tracks_double() {
+    let (s, d) = (
+        separated_start(Precision::Single, Precision::Double),
+        separated_start(Precision::Double, Precision::Double),
+    );
+    let gap_cl = (s.CL / d.CL - 1.0).abs();
+    let gap_roll = (s.Cl / d.Cl - 1.0).abs();
+    eprintln!(
+        "CL {} vs {} ({gap_cl:e}); Cl {} vs {} ({gap_roll:e})",
+        s.CL, d.CL, s.Cl, d.Cl
+    );
+    assert!(gap_cl < 1e-4, "CL single {} vs double {}", s.CL, d.CL);
+    assert!(gap_roll < 1e-4, "Cl single {} vs double {}", s.Cl, d.Cl);
+}
+
+/// The wake's influence at the control points and bound midpoints in single precision
+/// (`wake_influence`), against double, on the same separated start. Its round-off, about 1e-6 of
+/// the induced velocity (the kernel's bound), enters the normal wash of the solve and the
+/// velocity of the loads; through a solve whose influence matrix is well conditioned (the
+/// circulations move by the same relative order) C_L and C_l move by about 1e-6, and the wake
+/// they shed carries it on as in the test above. The same 1e-4 bound, for the same reasons: a
+/// wrong term (a dropped far-wake line, a missing attached row) is an order-one change.
+#[test]
+fn single_precision_wake_influence_tracks_double() {
+    let (s, d) = (
+        separated_start(Precision::Double, Precision::Single),
+        separated_start(Precision::Double, Precision::Double),
+    );
+    let gap_cl = (s.CL / d.CL - 1.0).abs();
+    let gap_roll = (s.Cl / d.Cl - 1.0).abs();
+    eprintln!(
+        "CL {} vs {} ({gap_cl:e}); Cl {} vs {} ({gap_roll:e})",
+        s.CL, d.CL, s.Cl, d.Cl
+    );
+    assert!(s != d, "the single-precision influence was not used");
+    assert!(gap_cl < 1e-4, "CL single {} vs double {}", s.CL, d.CL);
+    assert!(gap_roll < 1e-4, "Cl single {} vs double {}", s.Cl, d.Cl);
+}
+
+/// The separated impulsive start of the two precision tests, with the given precisions.
+fn separated_start(wake_convection: Precision, wake_influence: Precision) -> wingrock_unsteady::Coefficients {
     let g = delta80();
     let alpha = 20f64.to_radians();
-    let run = |wake_convection: Precision| {
+    let run = || {
         let opts = UnsteadyOptions {
             time_step: 0.125,
             wake_length: 2.0,
             wake_convection,
+            wake_influence,
             ..Default::default()
         };
         let ul = UnsteadyLattice::new(&g, &spec(6), alpha, opts).unwrap();
@@ -163,13 +204,5 @@ fn single_precision_convection_tracks_double() {
             .unwrap();
         *out.history.coefficients.last().unwrap()
     };
-    let (s, d) = (run(Precision::Single), run(Precision::Double));
-    let gap_cl = (s.CL / d.CL - 1.0).abs();
-    let gap_roll = (s.Cl / d.Cl - 1.0).abs();
-    eprintln!(
-        "CL {} vs {} ({gap_cl:e}); Cl {} vs {} ({gap_roll:e})",
-        s.CL, d.CL, s.Cl, d.Cl
-    );
-    assert!(gap_cl < 1e-4, "CL single {} vs double {}", s.CL, d.CL);
-    assert!(gap_roll < 1e-4, "Cl single {} vs double {}", s.Cl, d.Cl);
+    run()
 }

@@ -93,11 +93,13 @@ def identify(
     reduced_frequency: Optional[float] = ...,
     out: Union[str, "os.PathLike[str]", None] = ...,
     at_iterate: Union[bool, float, None] = ...,
+    spread: Optional[float] = ...,
 ) -> List[Record]:
     """Eqs. 2-3, the polynomial and the lag candidates identified from forced-roll cycles of the
     unsteady lattice: ``wingrock identify --json``, one dict per angle of attack. ``at_iterate``
     (True, or a start amplitude in deg) adds ``average_conditions``: the paper's outer iteration
-    with the derivatives re-identified at each iterate (``identify --at-iterate``). Ctrl-C stops
+    with the derivatives re-identified at each iterate (``identify --at-iterate``); ``spread``
+    (with it) is the local design's relative spread (``--spread``, default 0.2). Ctrl-C stops
     the forced roll that is running within one time step and raises ``KeyboardInterrupt``; the
     cancelled angle is not cached."""
 
