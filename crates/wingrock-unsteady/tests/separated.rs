@@ -146,14 +146,7 @@ fn single_precision_convection_tracks_double() {
         separated_start(Precision::Single, Precision::Double),
         separated_start(Precision::Double, Precision::Double),
     );
-    let gap_cl = (s.CL / d.CL - 1.0).abs();
-    let gap_roll = (s.Cl / d.Cl - 1.0).abs();
-    eprintln!(
-        "CL {} vs {} ({gap_cl:e}); Cl {} vs {} ({gap_roll:e})",
-        s.CL, d.CL, s.Cl, d.Cl
-    );
-    assert!(gap_cl < 1e-4, "CL single {} vs double {}", s.CL, d.CL);
-    assert!(gap_roll < 1e-4, "Cl single {} vs double {}", s.Cl, d.Cl);
+    within_1e4(s, d);
 }
 
 /// The wake's influence at the control points and bound midpoints in single precision
@@ -169,13 +162,18 @@ fn single_precision_wake_influence_tracks_double() {
         separated_start(Precision::Double, Precision::Single),
         separated_start(Precision::Double, Precision::Double),
     );
+    assert!(s != d, "the single-precision influence was not used");
+    within_1e4(s, d);
+}
+
+/// C_L and C_l of the single-precision run `s` within a relative 1e-4 of the double one `d`.
+fn within_1e4(s: wingrock_unsteady::Coefficients, d: wingrock_unsteady::Coefficients) {
     let gap_cl = (s.CL / d.CL - 1.0).abs();
     let gap_roll = (s.Cl / d.Cl - 1.0).abs();
     eprintln!(
         "CL {} vs {} ({gap_cl:e}); Cl {} vs {} ({gap_roll:e})",
         s.CL, d.CL, s.Cl, d.Cl
     );
-    assert!(s != d, "the single-precision influence was not used");
     assert!(gap_cl < 1e-4, "CL single {} vs double {}", s.CL, d.CL);
     assert!(gap_roll < 1e-4, "Cl single {} vs double {}", s.Cl, d.Cl);
 }
