@@ -1,9 +1,10 @@
 //! Unsteady vortex-lattice benchmarks: one time step of a 2 x 8 x 8 ring lattice (the 80° delta
 //! at α = 20°, leading-edge separation on) with a developed wake of about 1500 rings; the cost of
 //! one step against the wake size; and one free-to-roll run of the 80° delta at α = 30° at the
-//! default settings, to its verdict.
+//! default settings, to its verdict; the identification of the Eq. 2-3 derivatives at one α.
 //!
-//! Targets (issue): one step under 10 ms on two cores (goal 5 ms); the free-roll run under 60 s.
+//! Targets (issues): one step under 10 ms on two cores (goal 5 ms); the free-roll run under 60 s;
+//! the identification at one α under 30 s.
 
 use criterion::{BatchSize, BenchmarkId, Criterion};
 use std::hint::black_box;
@@ -103,6 +104,21 @@ pub fn benches(c: &mut Criterion) {
         });
     }
     g.sample_size(10);
+    // the identification at one α (issue: under 30 s): the design of `wingrock identify`,
+    // A = 5, 15, 25° at k0 = 0.025 and 15° at 2 k0, two cycles each, the four runs in parallel
+    // (the CLI adds their attached twins for the lag candidate, a third again)
+    let lattice25 = UnsteadyLattice::new(
+        &delta80(),
+        &LatticeSpec::new(8, 8, Spacing::Uniform),
+        25f64.to_radians(),
+        UnsteadyOptions::default(),
+    )
+    .expect("valid lattice");
+    let d = |x: f64| x.to_radians();
+    let design = [(d(5.0), 0.025), (d(15.0), 0.025), (d(25.0), 0.025), (d(15.0), 0.05)];
+    g.bench_function("identification at one alpha, 80-deg delta, alpha 25, defaults", |b| {
+        b.iter(|| black_box(lattice25.identify(&design, 2).map(|id| id.cl_p0)))
+    });
     let lattice = UnsteadyLattice::new(
         &delta80(),
         &LatticeSpec::new(8, 8, Spacing::Uniform),
