@@ -105,7 +105,8 @@ proptest! {
 
     /// Mirror symmetry. For the symmetric model (C_l0 = 0), −F(−φ, −φ̇) = F, and its mirror
     /// wrapper gives the same amplitude with a centre at rounding level; C_l0 → −C_l0 gives
-    /// φ_eq → −φ_eq and the same amplitude (both to rounding: 1e-12 relative).
+    /// φ_eq → −φ_eq and the same amplitude (both to rounding: 1e-12 of the motion's largest
+    /// angle).
     #[test]
     fn mirror_symmetry(
         cl0 in -0.004..0.004_f64,
@@ -119,7 +120,12 @@ proptest! {
         prop_assume!(a.len() == 1);
         for other in [limit_cycles(&flipped, FRAC_PI_2).unwrap(), limit_cycles(&Mirror(m), FRAC_PI_2).unwrap()] {
             prop_assert_eq!(other.len(), 1);
-            prop_assert!(rel(other[0].amplitude, a[0].amplitude) < 1e-12);
+            // rounding is relative to the largest angle of the motion: the averaging samples
+            // φ = φ_eq + A cos θ, so a small cycle about a large offset carries the offset's
+            // rounding (a committed regression: A = 3.4e-3 rad about φ_eq = 5.6e-2 differs by
+            // 5.4e-15 rad, 1.6e-12 of A but 1e-13 of φ_eq)
+            let scale = a[0].amplitude.max(a[0].phi_eq.abs());
+            prop_assert!((other[0].amplitude - a[0].amplitude).abs() <= 1e-12 * scale);
             prop_assert!((other[0].phi_eq + a[0].phi_eq).abs() <= 1e-12 * a[0].phi_eq.abs().max(1e-3));
         }
         let symmetric = Eq5Roll { l0: 0.0, ..m };
