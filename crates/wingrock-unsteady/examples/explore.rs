@@ -38,7 +38,7 @@ fn fixtures_rig(ul: &UnsteadyLattice) -> Result<RollInertia, Box<dyn std::error:
 }
 
 /// The lattice of the unsteady sweep fixtures (`N` × `N` uniform, `SWEEP` deg delta, `ALPHA`
-/// deg, default 12.5; `DT` 0.0625, `WL` 3, `CF` 0.5, `APEX`) on [`fixtures_rig`].
+/// deg, default 12.5; `DT` 0.0625, `WL` 3, `CF` 0.5, `APEX`, `F64`, `WINF`) on [`fixtures_rig`].
 fn sweep_lattice_on_rig() -> Result<(UnsteadyLattice, RollInertia), Box<dyn std::error::Error>> {
     let n = env("N", 8.0) as usize;
     let g = delta_wing(env("SWEEP", 80.0).to_radians())?;
