@@ -21,6 +21,17 @@ fn delta80() -> Geometry {
     .expect("valid geometry")
 }
 
+/// The 80° delta on the 8 x 8 lattice at `alpha_deg` with `options`.
+fn lattice_80(alpha_deg: f64, options: UnsteadyOptions) -> UnsteadyLattice {
+    UnsteadyLattice::new(
+        &delta80(),
+        &LatticeSpec::new(8, 8, Spacing::Uniform),
+        alpha_deg.to_radians(),
+        options,
+    )
+    .expect("valid lattice")
+}
+
 /// A march with its wake developed to `rows` rows (`rows` x 32 rings on the 8 x 8 lattice), its
 /// wake convected in `precision` and its influence at the control points summed in `influence`.
 fn developed_in(
@@ -37,13 +48,7 @@ fn developed_in(
         wake_influence: influence,
         ..UnsteadyOptions::default()
     };
-    let lattice = UnsteadyLattice::new(
-        &delta80(),
-        &LatticeSpec::new(8, 8, Spacing::Uniform),
-        20f64.to_radians(),
-        options,
-    )
-    .expect("valid lattice");
+    let lattice = lattice_80(20.0, options);
     let motion = Motion::Impulsive { beta: 0.0 };
     let mut march = lattice.begin(&motion).expect("prescribed motion");
     for _ in 0..rows {
@@ -106,26 +111,14 @@ pub fn benches(c: &mut Criterion) {
     g.sample_size(10);
     // the identification at one α (issue: under 30 s): the design of `wingrock identify`,
     // A = 5, 15, 25° at k0 = 0.025 and 15° at 2 k0, two cycles each, the four runs in parallel
-    // (the CLI adds their attached twins for the lag candidate, a third again)
-    let lattice25 = UnsteadyLattice::new(
-        &delta80(),
-        &LatticeSpec::new(8, 8, Spacing::Uniform),
-        25f64.to_radians(),
-        UnsteadyOptions::default(),
-    )
-    .expect("valid lattice");
+    // (the CLI adds their attached twins for the lag candidate, about a fifth more wall time)
+    let lattice25 = lattice_80(25.0, UnsteadyOptions::default());
     let d = |x: f64| x.to_radians();
     let design = [(d(5.0), 0.025), (d(15.0), 0.025), (d(25.0), 0.025), (d(15.0), 0.05)];
     g.bench_function("identification at one alpha, 80-deg delta, alpha 25, defaults", |b| {
         b.iter(|| black_box(lattice25.identify(&design, 2).map(|id| id.cl_p0)))
     });
-    let lattice = UnsteadyLattice::new(
-        &delta80(),
-        &LatticeSpec::new(8, 8, Spacing::Uniform),
-        30f64.to_radians(),
-        UnsteadyOptions::default(),
-    )
-    .expect("valid lattice");
+    let lattice = lattice_80(30.0, UnsteadyOptions::default());
     // the representative free-to-roll model: c_r = 1 ft, Ixx = 2.7e-4 slug ft^2, 50 ft/s, sea level
     let (s, b, _) = lattice.lattice().reference();
     let inertia = RollInertia::from_dimensional(0.002377, 50.0, 2.7e-4, 0.0, s, b, 1.0).expect("valid");

@@ -422,16 +422,11 @@ fn a_model_continued_in_alpha_is_eq5_when_the_model_is_eqs_2_3() {
             ..base
         };
         let o = periodic_orbit_roll(&Eq5Roll::from_case(&case, Kinematics::Paper), p.amplitude).unwrap();
-        let (ea, et) = (
-            p.amplitude / o.amplitude_first_harmonic - 1.0,
-            p.period / o.period - 1.0,
-        );
-        worst = worst.max(ea.abs()).max(et.abs());
-        assert!(
-            ea.abs() < 1e-7 && et.abs() < 1e-7,
-            "alpha {}: {ea:e} {et:e}",
-            p.parameter.to_degrees()
-        );
+        worst = worst.max(orbit_gap(
+            p.parameter,
+            (p.amplitude, p.period),
+            (o.amplitude_first_harmonic, o.period),
+        ));
         assert!(p.stable, "the supercritical branch of Eq. 5 is stable");
     }
     eprintln!(
@@ -489,19 +484,26 @@ fn a_model_continued_in_alpha_is_eqs_12_14_when_the_model_is_eqs_2_3() {
     let mut worst = 0.0f64;
     for p in &b.points {
         let o = exact.shoot(p.parameter, p.amplitude).unwrap();
-        let (ea, et) = (
-            p.amplitude / o.amplitude_first_harmonic - 1.0,
-            p.period / o.period - 1.0,
-        );
-        worst = worst.max(ea.abs()).max(et.abs());
-        assert!(
-            ea.abs() < 1e-7 && et.abs() < 1e-7,
-            "alpha {}: {ea:e} {et:e}",
-            p.parameter.to_degrees()
-        );
+        worst = worst.max(orbit_gap(
+            p.parameter,
+            (p.amplitude, p.period),
+            (o.amplitude_first_harmonic, o.period),
+        ));
     }
     eprintln!(
         "3-DOF model family against ThreeDof: worst relative gap {worst:e} over {} points",
         b.points.len()
     );
+}
+
+/// The larger relative gap between a branch point's (amplitude, period) and the exact orbit's at
+/// angle of attack `alpha` (rad), asserted below the model-family tests' 1e-7 bound.
+fn orbit_gap(alpha: f64, (amplitude, period): (f64, f64), (exact_amplitude, exact_period): (f64, f64)) -> f64 {
+    let (ea, et) = (amplitude / exact_amplitude - 1.0, period / exact_period - 1.0);
+    assert!(
+        ea.abs() < 1e-7 && et.abs() < 1e-7,
+        "alpha {}: {ea:e} {et:e}",
+        alpha.to_degrees()
+    );
+    ea.abs().max(et.abs())
 }

@@ -64,43 +64,36 @@ impl<'a, M: AerodynamicModel + ?Sized> QuasiSteadyRoll<'a, M> {
         mass: &MassProperties,
         kinematics: Kinematics,
     ) -> Result<Self, SolverError> {
-        let check = |field: &'static str, value: f64, ok: bool, expected: &'static str| {
-            if ok {
-                Ok(())
-            } else {
-                Err(SolverError::InvalidInput { field, value, expected })
-            }
-        };
         let v = flight.speed;
-        check("flight.speed", v, v.is_finite() && v > 0.0, "a positive speed")?;
+        require("flight.speed", v, v.is_finite() && v > 0.0, "a positive speed")?;
         let rho = flight.density;
-        check(
+        require(
             "flight.density",
             rho,
             rho.is_finite() && rho > 0.0,
             "a positive density",
         )?;
         let a = flight.alpha_s;
-        check(
+        require(
             "flight.alpha",
             a,
             a.is_finite() && a.abs() < std::f64::consts::FRAC_PI_2,
             "an angle of attack within (-90, 90) deg, in rad",
         )?;
-        check(
+        require(
             "mass.Ixx",
             mass.ixx,
             mass.ixx.is_finite() && mass.ixx > 0.0,
             "a positive roll inertia",
         )?;
         let (s, b) = (model.reference_area(), model.reference_span());
-        check(
+        require(
             "reference.area",
             s,
             s.is_finite() && s > 0.0,
             "a positive reference area",
         )?;
-        check(
+        require(
             "reference.span",
             b,
             b.is_finite() && b > 0.0,
@@ -180,28 +173,31 @@ impl<'a, M: AerodynamicModel + ?Sized> QuasiSteadyLateral<'a, M> {
         kinematics: Kinematics,
     ) -> Result<Self, SolverError> {
         let roll = QuasiSteadyRoll::new(model, flight, mass, kinematics)?;
-        let bad = |field: &'static str, value: f64, expected: &'static str| SolverError::InvalidInput {
-            field,
-            value,
-            expected,
-        };
-        if !(mass.mass.is_finite() && mass.mass > 0.0) {
-            return Err(bad("mass.mass", mass.mass, "a positive mass (3-DOF)"));
-        }
-        if !(mass.izz.is_finite() && mass.izz > 0.0) {
-            return Err(bad("mass.Izz", mass.izz, "a positive yaw inertia (3-DOF)"));
-        }
+        require(
+            "mass.mass",
+            mass.mass,
+            mass.mass.is_finite() && mass.mass > 0.0,
+            "a positive mass (3-DOF)",
+        )?;
+        require(
+            "mass.Izz",
+            mass.izz,
+            mass.izz.is_finite() && mass.izz > 0.0,
+            "a positive yaw inertia (3-DOF)",
+        )?;
         let det = 1.0 - mass.ixz * mass.ixz / (mass.ixx * mass.izz);
-        if !(mass.ixz.is_finite() && det > 0.0) {
-            return Err(bad("mass.Ixz", mass.ixz, "|Ixz| < sqrt(Ixx Izz)"));
-        }
-        if !(flight.gravity.is_finite() && flight.theta.is_finite()) {
-            return Err(bad(
-                "flight.gravity",
-                flight.gravity,
-                "a finite gravity and pitch attitude",
-            ));
-        }
+        require(
+            "mass.Ixz",
+            mass.ixz,
+            mass.ixz.is_finite() && det > 0.0,
+            "|Ixz| < sqrt(Ixx Izz)",
+        )?;
+        require(
+            "flight.gravity",
+            flight.gravity,
+            flight.gravity.is_finite() && flight.theta.is_finite(),
+            "a finite gravity and pitch attitude",
+        )?;
         let q = flight.dynamic_pressure();
         let (s, b) = (model.reference_area(), model.reference_span());
         Ok(Self {
@@ -258,5 +254,14 @@ impl<M: AerodynamicModel + ?Sized> LateralModel for QuasiSteadyLateral<'_, M> {
     }
     fn gravity_term(&self) -> f64 {
         self.gravity
+    }
+}
+
+/// `Ok` when `ok`, else the typed error naming `field`, its `value` and what was `expected`.
+fn require(field: &'static str, value: f64, ok: bool, expected: &'static str) -> Result<(), SolverError> {
+    if ok {
+        Ok(())
+    } else {
+        Err(SolverError::InvalidInput { field, value, expected })
     }
 }
