@@ -123,8 +123,30 @@ pub fn benches(c: &mut Criterion) {
     let (s, b, _) = lattice.lattice().reference();
     let inertia = RollInertia::from_dimensional(0.002377, 50.0, 2.7e-4, 0.0, s, b, 1.0).expect("valid");
     let motion = Motion::FreeRoll(FreeRoll::new(5f64.to_radians(), inertia));
-    g.bench_function("free-roll run, 80-deg delta, alpha 30, defaults", |bch| {
-        bch.iter(|| black_box(lattice.run(&motion, 0.0, None).map(|o| o.stats.steps)))
-    });
+    // the fast sweep fixtures' two settings (docs/unsteady.md, "Sweeps"): wake 1.5 c_r, f32 influence
+    let fast = lattice_80(
+        30.0,
+        UnsteadyOptions {
+            wake_length: 1.5,
+            wake_influence: Precision::Single,
+            ..UnsteadyOptions::default()
+        },
+    );
+    for (name, l) in [("defaults", &lattice), ("fast fixtures' settings", &fast)] {
+        // one untimed run first, so that the report says what each sample computes: a run that
+        // ends in a blow-up or an unsettled budget would time the wrong thing
+        match l.run(&motion, 0.0, None) {
+            Ok(o) => eprintln!(
+                "free roll at alpha 30, {name}: {:?}, {:?}, {} steps",
+                o.status,
+                o.cycle.map(|c| (c.amplitude.to_degrees(), c.period)),
+                o.stats.steps
+            ),
+            Err(e) => eprintln!("free roll at alpha 30, {name}: {e}"),
+        }
+        g.bench_function(format!("free-roll run, 80-deg delta, alpha 30, {name}"), |bch| {
+            bch.iter(|| black_box(l.run(&motion, 0.0, None).map(|o| o.stats.steps)))
+        });
+    }
     g.finish();
 }
