@@ -249,6 +249,10 @@ pub(crate) struct UnsteadyTable {
     pub(crate) duration: Option<f64>,
     pub(crate) wake_length: Option<f64>,
     pub(crate) core_fraction: Option<f64>,
+    /// Absolute core radius (root chords) at the wake nodes; absent: `core_fraction` of a panel.
+    pub(crate) sheet_core: Option<f64>,
+    /// `"allowed"` (default) or `"reflected"`: a wake node's move through the wing.
+    pub(crate) wake_penetration: Option<String>,
     pub(crate) far_wake: Option<String>,
     pub(crate) wake_convection: Option<String>,
     /// `"double"` (default) or `"single"`: the wake's influence at control points and midpoints.

@@ -10,7 +10,7 @@ use crate::values::{choice, need};
 use wingrock_aero::{Geometry, LatticeSpec, Spacing};
 use wingrock_unsteady::{
     Apex, FarWake, ForcedRoll, FreeRoll, Kutta, Motion, Precision, RollInertia, UnsteadyLattice, UnsteadyOptions,
-    separation_default,
+    WakePenetration, separation_default,
 };
 
 /// The unsteady lattice per semispan when `[lattice]` is absent (docs/unsteady.md,
@@ -165,6 +165,7 @@ impl UnsteadyCase {
         if let Some(x) = opt_finite("unsteady.core_fraction", u.core_fraction)? {
             options.core_fraction = x;
         }
+        options.sheet_core = opt_finite("unsteady.sheet_core", u.sheet_core)?;
         if let Some(x) = opt_finite("unsteady.max_node_speed", u.max_node_speed)? {
             options.max_node_speed = x;
         }
@@ -192,6 +193,14 @@ impl UnsteadyCase {
             u.wake_influence.as_deref(),
             &[("double", Precision::Double), ("single", Precision::Single)],
         )?;
+        options.wake_penetration = choice(
+            "unsteady.wake_penetration",
+            u.wake_penetration.as_deref(),
+            &[
+                ("allowed", WakePenetration::Allowed),
+                ("reflected", WakePenetration::Reflected),
+            ],
+        )?;
         options.apex = choice(
             "unsteady.apex",
             u.apex.as_deref(),
@@ -206,6 +215,8 @@ impl UnsteadyCase {
                 ("implicit-trailing-edge", Kutta::ImplicitTrailingEdge),
             ],
         )?;
+        // the ranges now, so that a bad value is refused before any note about the case is printed
+        let options = options.validated()?;
         let time_unit_s = match flight.speed {
             Some(v) if v.is_finite() && v > 0.0 => Some(geometry.wing().right().root_chord() / v),
             Some(v) => return Err(CaseError::invalid_number("flight.speed", v, "a speed > 0")),

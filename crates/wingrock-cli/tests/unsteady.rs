@@ -104,6 +104,9 @@ fn bad_input_is_one_line_naming_the_key() {
         ("core_fraction = nan\n", "core_fraction"),
         ("wake_convection = \"half\"\n", "wake_convection"),
         ("wake_influence = \"f16\"\n", "wake_influence"),
+        ("wake_penetration = \"forbidden\"\n", "wake_penetration"),
+        ("sheet_core = 2.0\n", "sheet_core"),
+        ("core_fraction = 20.0\n", "core_fraction"),
     ] {
         let text = format!("{SMALL}{extra}");
         let path = temp_case("unsteady_bad", &text);

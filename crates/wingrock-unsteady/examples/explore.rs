@@ -50,6 +50,8 @@ fn sweep_lattice_on_rig() -> Result<(UnsteadyLattice, RollInertia), Box<dyn std:
         apex: apex(),
         wake_convection: precision(),
         wake_influence: influence(),
+        wake_penetration: penetration(),
+        sheet_core: sheet_core(),
         ..Default::default()
     };
     let ul = UnsteadyLattice::new(&g, &spec, env("ALPHA", 12.5).to_radians(), opts)?;
@@ -73,6 +75,20 @@ fn influence() -> Precision {
     } else {
         Precision::Double
     }
+}
+
+/// `PEN=1`: wake nodes that a step would carry through the wing are reflected back.
+fn penetration() -> WakePenetration {
+    if env("PEN", 0.0) > 0.5 {
+        WakePenetration::Reflected
+    } else {
+        WakePenetration::Allowed
+    }
+}
+
+/// `SHEET_CORE=r`: an absolute core radius (root chords) at the wake nodes.
+fn sheet_core() -> Option<f64> {
+    std::env::var("SHEET_CORE").ok().and_then(|v| v.parse().ok())
 }
 
 /// A number from the environment variable `k`, or `d`.
@@ -177,11 +193,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                         println!("mean bound gamma {:.4}", gb.iter().sum::<f64>() / gb.len() as f64);
                         let c = out.history.coefficients.last().unwrap();
                         println!(
-                            "alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} {:?}",
+                            "alpha {adeg}: CL {:.4} CN {:.4} Cl {:.2e} rings {} through the wing {} {:?}",
                             c.CL,
                             c.CN,
                             c.Cl,
                             out.stats.wake_rings,
+                            out.stats.wake_crossings,
                             t0.elapsed()
                         );
                     }
@@ -222,6 +239,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 max_node_speed: env("MAXSPEED", 5.0),
                 wake_convection: precision(),
                 wake_influence: influence(),
+                wake_penetration: penetration(),
+                sheet_core: sheet_core(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -230,17 +249,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             fr.max_time = env("TMAX", 1500.0);
             let t0 = Instant::now();
             // the roll-angle peaks as they happen, so a run that stops still shows its amplitudes
-            let last = std::cell::RefCell::new((0.0f64, 0.0f64, 0.0f64));
+            // each peak with the wake-node moves through the wing so far, in brackets
+            let last = std::cell::RefCell::new((0.0f64, 0.0f64, 0.0f64, 0usize));
             let obs = |p: Progress| {
                 let mut l = last.borrow_mut();
-                let (phi_1, phi_2, _) = *l;
+                let (phi_1, phi_2, _, _) = *l;
                 if phi_1.abs() > phi_2.abs() && phi_1.abs() >= p.phi.abs() && phi_1 * phi_2 > 0.0 {
-                    eprint!("{:.0}:{:+.3} ", p.time, phi_1.to_degrees());
+                    eprint!("{:.0}:{:+.3}[{}] ", p.time, phi_1.to_degrees(), p.wake_crossings);
                 }
-                *l = (p.phi, phi_1, p.time);
+                *l = (p.phi, phi_1, p.time, p.wake_crossings);
             };
             let out = ul.run(&Motion::FreeRoll(fr), 0.0, Some(&obs));
-            eprintln!();
+            let (_, _, t_last, crossings) = *last.borrow();
+            eprintln!("\nwake-node moves through the wing by t = {t_last:.2}: {crossings}");
             let out = out?;
             let h = &out.history;
             let k = h.time.len();
@@ -284,6 +305,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 },
                 wake_convection: precision(),
                 wake_influence: influence(),
+                wake_penetration: penetration(),
+                sheet_core: sheet_core(),
                 ..Default::default()
             };
             let ul = UnsteadyLattice::new(&g, &spec, a, opts)?;
@@ -325,7 +348,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     cq / pbar
                 );
             }
-            println!("period {:.1} steps {} {:?}", period, out.stats.steps, t0.elapsed());
+            println!(
+                "period {:.1} steps {} wake-node moves through the wing {} {:?}",
+                period,
+                out.stats.steps,
+                out.stats.wake_crossings,
+                t0.elapsed()
+            );
         }
         "envelope" => {
             // the free-roll cycle bracketed by the envelopes of a few releases (docs/unsteady.md):

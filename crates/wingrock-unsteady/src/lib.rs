@@ -64,7 +64,7 @@ pub use identify::{CycleResponse, FirstOrderCycle, IdentifiedDerivatives, deriva
 pub use lag::{LagCycle, LagFit, LagSplit, fit_lag};
 pub use loads::Coefficients;
 pub use motion::{ForcedRoll, FreeRoll, Motion, RollInertia, body_freestream};
-pub use options::{Apex, FarWake, Kutta, Precision, UnsteadyOptions, separation_default};
+pub use options::{Apex, FarWake, Kutta, Precision, UnsteadyOptions, WakePenetration, separation_default};
 pub use ring_lattice::RingLattice;
 pub use run::{
     History, March, Progress, RunOutcome, RunStats, RunStatus, SheetSnapshot, UnsteadyLattice, WakeSnapshot, run,

@@ -58,6 +58,24 @@ pub enum Precision {
     Single,
 }
 
+/// What happens to a wake node whose move in one step would pass through the wing.
+///
+/// The wake is a material surface, and fluid does not cross a solid wall. The discrete wake can:
+/// the lattice holds the normal wash to zero only at the control points, and the explicit step
+/// moves a node along a straight line for a whole $\Delta t$. Counted in
+/// [`crate::RunStats::wake_crossings`] either way.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum WakePenetration {
+    /// The node goes where its velocity takes it, through the wing or not.
+    Allowed,
+    /// The node's move is mirrored in the wing's plane, so that it ends on the side it came
+    /// from at the depth it would have passed through. Reflection at the wall is how random-vortex
+    /// methods treat elements that a step carries into the body (Chorin, "Vortex sheet
+    /// approximation of boundary layers", *J. Comput. Phys.* 27, 1978).
+    Reflected,
+}
+
 /// Numerical settings. Lengths are in root chords $c_r$, times in $c_r/V_\infty$, speeds in
 /// $V_\infty$.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -75,6 +93,14 @@ pub struct UnsteadyOptions {
     /// the edge panel that shed it: beside the small panels near a pointed tip a global core
     /// would smear the wake's influence on the nearest control points.
     pub core_fraction: f64,
+    /// An absolute core radius in $c_r$ for the velocities at the wake nodes (the sheet's
+    /// self-induction, bound segments included), in place of `core_fraction` times the mean
+    /// panel size; the wake's action on the wing keeps `core_fraction` of the local panel. `None`
+    /// by default. With it a lattice can be refined at a fixed sheet core, the way a
+    /// desingularised vortex sheet is converged: the number of elements first, the core after
+    /// (Krasny, "Desingularization of periodic vortex sheet roll-up", *J. Comput. Phys.* 65,
+    /// 1986). docs/unsteady.md shows what that refinement gives.
+    pub sheet_core: Option<f64>,
     /// The far-wake model.
     pub far_wake: FarWake,
     /// The unsteady Kutta condition.
@@ -104,6 +130,8 @@ pub struct UnsteadyOptions {
     /// wake row, which stays in `f64`. `Double` by default, so that the documented results are
     /// reproduced; `Single` makes a step about a quarter cheaper (docs/unsteady.md, "Sweeps").
     pub wake_influence: Precision,
+    /// Whether a wake node may pass through the wing in one step.
+    pub wake_penetration: WakePenetration,
 }
 
 impl Default for UnsteadyOptions {
@@ -112,6 +140,7 @@ impl Default for UnsteadyOptions {
             time_step: 0.0625,
             wake_length: 3.0,
             core_fraction: 0.5,
+            sheet_core: None,
             far_wake: FarWake::SemiInfinite,
             kutta: Kutta::Explicit,
             leading_edge_separation: true,
@@ -125,6 +154,7 @@ impl Default for UnsteadyOptions {
             // below the lattice's own convergence error (docs/unsteady.md, "Choices")
             wake_convection: Precision::Single,
             wake_influence: Precision::Double,
+            wake_penetration: WakePenetration::Allowed,
         }
     }
 }
@@ -153,6 +183,15 @@ impl UnsteadyOptions {
             10.0,
             "a core radius fraction of the panel size in [0, 10]",
         )?;
+        if let Some(r) = self.sheet_core {
+            finite_in(
+                "sheet_core",
+                r,
+                0.0,
+                1.0,
+                "an absolute sheet core radius in root chords in [0, 1]",
+            )?;
+        }
         positive("max_node_speed", self.max_node_speed, "a positive speed in units of V")?;
         positive(
             "coupling_tolerance",

@@ -223,6 +223,39 @@ impl RingLattice {
         (self.ref_area, self.ref_span, self.ref_chord)
     }
 
+    /// Whether the straight path of a wake node from `a` to `b` passes through the wing: it crosses
+    /// the wing's plane strictly (from one side to the other) at a point inside the bound lattice,
+    /// between the first bound row (the leading edge's quarter panel) and the trailing edge.
+    ///
+    /// A thin-sheet wake has no rule that keeps its nodes out of the wing, so this is counted as a
+    /// diagnostic ([`crate::RunStats::wake_crossings`]), not prevented.
+    pub(crate) fn path_crosses_wing(&self, a: [f64; 3], b: [f64; 3]) -> bool {
+        let z = self.plane_z();
+        let (da, db) = (a[2] - z, b[2] - z);
+        // a NaN position (a blow-up, stopped elsewhere) crosses nothing
+        let product = da * db;
+        if product.is_nan() || product >= 0.0 {
+            return false;
+        }
+        let s = da / (da - db);
+        let (x, y) = (a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]));
+        (0..self.n_cols).any(|j| {
+            let (p, q) = (self.nodes[j], self.nodes[j + 1]);
+            if !(p[1] <= y && y <= q[1]) || q[1] <= p[1] {
+                return false;
+            }
+            let w = (y - p[1]) / (q[1] - p[1]);
+            let front = p[0] + w * (q[0] - p[0]);
+            let back = self.x_te[j] + w * (self.x_te[j + 1] - self.x_te[j]);
+            front <= x && x <= back
+        })
+    }
+
+    /// Height $z/c_r$ of the wing's plane (the lattice is one flat sheet).
+    pub(crate) fn plane_z(&self) -> f64 {
+        self.nodes[0][2]
+    }
+
     /// Node index of $(i, j)$.
     #[inline]
     pub(crate) fn node(&self, i: usize, j: usize) -> usize {
@@ -357,4 +390,43 @@ pub(crate) fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
 #[inline]
 pub(crate) fn norm(a: [f64; 3]) -> f64 {
     dot(a, a).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use wingrock_aero::{MomentReference, ReferenceOverrides, Spacing, Wing};
+
+    /// The 80° delta (root chord 1, apex at the origin) on an 8 × 8 lattice.
+    fn delta80() -> RingLattice {
+        let g = Geometry::new(
+            Wing::delta(80f64.to_radians(), 1.0).expect("valid planform"),
+            None,
+            MomentReference::new(0.6, 0.0, 0.0).expect("finite"),
+            ReferenceOverrides::default(),
+        )
+        .expect("valid geometry");
+        RingLattice::new(&g, &LatticeSpec::new(8, 8, Spacing::Uniform)).expect("valid lattice")
+    }
+
+    /// The crossing test against the planform's own outline: at x = 0.8 the delta's half-span is
+    /// 0.8 tan 10° = 0.141, so paths through (0.8, 0.1) cross the wing and paths through
+    /// (0.8, 0.16) pass beside it; behind the trailing edge (x = 1.05) and ahead of the first
+    /// bound row nothing crosses; a path that stays on one side, or starts on the plane (a node
+    /// just shed from the edge), does not count.
+    #[test]
+    fn a_wake_path_crosses_the_wing_only_through_its_planform() {
+        let l = delta80();
+        let through = |x: f64, y: f64| l.path_crosses_wing([x, y, 0.01], [x, y, -0.01]);
+        assert!(through(0.8, 0.1));
+        assert!(through(0.8, -0.1));
+        assert!(!through(0.8, 0.16));
+        assert!(!through(0.8, -0.16));
+        assert!(!through(1.05, 0.0));
+        assert!(!through(-0.05, 0.0));
+        // a slanted path: it crosses at the midpoint (0.8, 0.1) though both ends lie outside
+        assert!(l.path_crosses_wing([0.7, 0.2, 0.02], [0.9, 0.0, -0.02]));
+        assert!(!l.path_crosses_wing([0.8, 0.1, 0.02], [0.8, 0.1, 0.001]));
+        assert!(!l.path_crosses_wing([0.8, 0.1, 0.0], [0.8, 0.1, -0.01]));
+    }
 }

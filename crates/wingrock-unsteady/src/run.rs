@@ -26,7 +26,7 @@ use crate::cycle::{CycleMeasurement, CycleTracker, Verdict};
 use crate::error::UnsteadyError;
 use crate::loads::{Coefficients, coefficients};
 use crate::motion::{Motion, body_freestream};
-use crate::options::{FarWake, Precision, UnsteadyOptions};
+use crate::options::{FarWake, Precision, UnsteadyOptions, WakePenetration};
 use crate::ring_lattice::{BoundSegment, RingLattice, cross, dot, norm, segment_gamma, sub};
 use crate::wake::{Sheet, SheetKind};
 use faer::Mat;
@@ -107,6 +107,10 @@ pub struct RunStats {
     pub max_sub_iterations: usize,
     /// Mean sub-iterations per free-roll step.
     pub mean_sub_iterations: f64,
+    /// Wake-node moves that passed through the wing (the node's path crossed the wing's plane
+    /// inside the bound lattice), summed over the run: a thin-sheet wake has no rule that keeps
+    /// its nodes out of the wing, so this says how often it happened.
+    pub wake_crossings: usize,
 }
 
 /// The result of a run.
@@ -140,6 +144,8 @@ pub struct Progress {
     pub end_time: f64,
     /// Roll angle, rad.
     pub phi: f64,
+    /// Wake-node moves through the wing so far ([`RunStats::wake_crossings`]).
+    pub wake_crossings: usize,
 }
 
 /// The factored ring lattice of one wing at one angle of attack, ready to march.
@@ -182,6 +188,8 @@ struct State {
     gamma: Vec<f64>,
     gamma_prev: Vec<f64>,
     sheets: Vec<Sheet>,
+    /// Wake-node moves through the wing so far.
+    wake_crossings: usize,
 }
 
 /// Everything about step $n+1$ that the sub-iterations hold fixed.
@@ -270,7 +278,7 @@ impl UnsteadyLattice {
         let col = |k: usize| -> Vec<f64> { (0..n).map(|i| x[(i, k)]).collect() };
         let unit = [col(0), col(1), col(2), col(3)];
         let unit_w = unit.each_ref().map(|u| bound_matvec(&bound_w, u, segments.len()));
-        let core = options.core_fraction * lattice.panel_size;
+        let core = options.sheet_core.unwrap_or(options.core_fraction * lattice.panel_size);
         Self {
             lu,
             unit,
@@ -321,7 +329,8 @@ impl UnsteadyLattice {
         self.alpha
     }
 
-    /// The wake core radius in root chords.
+    /// The core radius of the sheet's self-induction in root chords (`sheet_core`, or
+    /// `core_fraction` times the mean panel size).
     pub fn core_radius(&self) -> f64 {
         self.core
     }
@@ -518,11 +527,19 @@ impl UnsteadyLattice {
                 }
             }
             // 2. convect the free rows, shed a new one from the edge
+            let reflect = self.options.wake_penetration == WakePenetration::Reflected;
             for (row_i, row) in sh.rows.iter_mut().enumerate() {
                 for (j, node) in row.iter_mut().enumerate() {
                     let v = rel(k + m1 * (row_i + 1) + j);
+                    let from = *node;
                     for d in 0..3 {
                         node[d] += dt * v[d];
+                    }
+                    if l.path_crosses_wing(from, *node) {
+                        st.wake_crossings += 1;
+                        if reflect {
+                            node[2] = 2.0 * l.plane_z() - node[2];
+                        }
                     }
                 }
             }
@@ -743,6 +760,7 @@ impl UnsteadyLattice {
                 gamma: vec![0.0; n],
                 gamma_prev: vec![0.0; n],
                 sheets: self.new_sheets(),
+                wake_crossings: 0,
             },
             scratch: Scratch::new(self.core, guard),
             gamma1: vec![0.0; n],
@@ -832,6 +850,7 @@ impl UnsteadyLattice {
             gamma: vec![0.0; n],
             gamma_prev: vec![0.0; n],
             sheets: self.new_sheets(),
+            wake_crossings: 0,
         };
         let mut history = History::default();
         history.time.push(0.0);
@@ -949,12 +968,14 @@ impl UnsteadyLattice {
                 snapshots.push((t1, self.snapshot(&st)));
             }
             stats.wake_rings = stats.wake_rings.max(st.sheets.iter().map(|s| s.n_rings()).sum());
+            stats.wake_crossings = st.wake_crossings;
             if let Some(obs) = observer {
                 obs(Progress {
                     step,
                     time: t1,
                     end_time,
                     phi: phi1,
+                    wake_crossings: st.wake_crossings,
                 });
             }
             if let (Some(tr), Some(f)) = (tracker.as_mut(), free)

@@ -2,7 +2,7 @@
 //! lift it carries raises C_N above the attached value.
 
 use crate::common::{delta80, spec};
-use wingrock_unsteady::{Apex, Motion, Precision, SheetKind, UnsteadyLattice, UnsteadyOptions};
+use wingrock_unsteady::{Apex, Motion, Precision, SheetKind, UnsteadyLattice, UnsteadyOptions, WakePenetration};
 
 #[test]
 fn leading_edge_sheet_rolls_up_above_the_wing_and_adds_normal_force() {
@@ -203,4 +203,111 @@ fn separated_start(wake_convection: Precision, wake_influence: Precision) -> win
         *out.history.coefficients.last().unwrap()
     };
     run()
+}
+
+/// An absolute sheet core equal to the panel rule's (`core_fraction` times the mean panel size)
+/// is the default run bit for bit, and half of it is a different run: the option replaces exactly
+/// the core at the wake nodes, and nothing else.
+#[test]
+fn a_sheet_core_equal_to_the_panel_rule_is_the_default_bit_for_bit() {
+    let g = delta80();
+    let alpha = 20f64.to_radians();
+    let run = |sheet_core: Option<f64>| {
+        let opts = UnsteadyOptions {
+            time_step: 0.125,
+            wake_length: 2.0,
+            sheet_core,
+            ..Default::default()
+        };
+        let ul = UnsteadyLattice::new(&g, &spec(6), alpha, opts).unwrap();
+        let rule = opts.core_fraction * ul.lattice().panel_size();
+        assert_eq!(ul.core_radius(), sheet_core.unwrap_or(rule));
+        let impulsive = Motion::Impulsive {
+            beta: 5f64.to_radians(),
+        };
+        (
+            *ul.run(&impulsive, 8.0, None)
+                .unwrap()
+                .history
+                .coefficients
+                .last()
+                .unwrap(),
+            rule,
+        )
+    };
+    let (default, rule) = run(None);
+    let (same, _) = run(Some(rule));
+    assert_eq!(default, same);
+    let (half, _) = run(Some(0.5 * rule));
+    // the separated C_l at β = 5° is about 1e-2 and moves by percents with the core (docs); 1e-6
+    // is far above round-off and far below that
+    assert!((half.Cl - default.Cl).abs() > 1e-6, "{} {}", half.Cl, default.Cl);
+}
+
+/// Nodes through the wing between two consecutive wake snapshots, found from the snapshots'
+/// geometry alone: node `j` of free row `r` at one step is node `j` of row `r + 1` at the next,
+/// and its straight path crosses the wing's plane z = 0 strictly inside the bound lattice (behind
+/// the first bound row, ahead of the 80° delta's trailing edge x = 1).
+fn crossings_between(a: &wingrock_unsteady::WakeSnapshot, b: &wingrock_unsteady::WakeSnapshot) -> usize {
+    let nc = a.bound_shape.1;
+    let front = &a.bound_nodes[..=nc];
+    let inside = |x: f64, y: f64| {
+        front.windows(2).any(|w| {
+            let (p, q) = (w[0], w[1]);
+            if !(p[1] <= y && y <= q[1]) {
+                return false;
+            }
+            let s = (y - p[1]) / (q[1] - p[1]);
+            let x_front = p[0] + s * (q[0] - p[0]);
+            x_front <= x && x <= 1.0
+        })
+    };
+    let mut n = 0;
+    for (sa, sb) in a.sheets.iter().zip(&b.sheets) {
+        for (r, row) in sa.rows.iter().enumerate() {
+            let Some(next) = sb.rows.get(r + 1) else { continue };
+            for (p, q) in row.iter().zip(next) {
+                if p[2] * q[2] < 0.0 {
+                    let s = p[2] / (p[2] - q[2]);
+                    n += usize::from(inside(p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])));
+                }
+            }
+        }
+    }
+    n
+}
+
+/// A sheet core of a whole mean panel presses the separated sheet into the wing (docs/unsteady.md,
+/// "Sheet core"): allowed, the nodes step through it, and the counter counts exactly the crossings
+/// the snapshots show; reflected, the same attempts are counted but no node ends a step on the
+/// far side of the wing.
+#[test]
+fn reflected_wake_nodes_never_step_through_the_wing() {
+    let g = delta80();
+    let run = |wake_penetration| {
+        let opts = UnsteadyOptions {
+            sheet_core: Some(0.0371),
+            wake_penetration,
+            ..Default::default()
+        };
+        let ul = UnsteadyLattice::new(&g, &spec(8), 20f64.to_radians(), opts).unwrap();
+        let impulsive = Motion::Impulsive {
+            beta: 5f64.to_radians(),
+        };
+        let out = ul.run_saving(&impulsive, 8.0, None, 1).unwrap();
+        let seen: usize = out
+            .snapshots
+            .windows(2)
+            .map(|w| crossings_between(&w[0].1, &w[1].1))
+            .sum();
+        (out.stats.wake_crossings, seen)
+    };
+    let (counted, seen) = run(WakePenetration::Allowed);
+    eprintln!("allowed: counted {counted}, seen {seen}");
+    assert!(counted > 0);
+    assert_eq!(counted, seen);
+    let (attempts, seen) = run(WakePenetration::Reflected);
+    eprintln!("reflected: attempts {attempts}, seen {seen}");
+    assert!(attempts > 0);
+    assert_eq!(seen, 0);
 }
