@@ -637,6 +637,144 @@ impl SemiInfiniteSet {
     }
 }
 
+/// Targets per call of the line sum's lane copy ([`SemiInfiniteSet::velocities_at`]).
+const LINE_LANES: usize = 4;
+
+impl SemiInfiniteSet {
+    /// [`Self::velocity_at`] at every target. Four targets go through the lines together, each in
+    /// its own lane doing exactly the scalar operations in the scalar order, so the result is
+    /// the scalar sum's bit for bit (a unit test compares them); only the work per line is shared.
+    /// A line the scalar sum skips adds a selected $+0$ here, which changes no sum that starts at
+    /// $+0$.
+    pub fn velocities_at(&self, targets: &[[f64; 3]]) -> Vec<[f64; 3]> {
+        let mut out = vec![[0.0; 3]; targets.len()];
+        if self.is_empty() {
+            return out;
+        }
+        out.par_chunks_mut(LINE_LANES)
+            .zip(targets.par_chunks(LINE_LANES))
+            .with_min_len(4)
+            .for_each(|(o, t)| {
+                if let Ok(t4) = <&[[f64; 3]; LINE_LANES]>::try_from(t) {
+                    o.copy_from_slice(&self.velocity_at_lanes(t4));
+                } else {
+                    for (oi, ti) in o.iter_mut().zip(t) {
+                        *oi = self.velocity_at(*ti);
+                    }
+                }
+            });
+        out
+    }
+
+    /// Four targets at once: in AVX2 registers where the processor has them, one target per
+    /// lane, otherwise [`Self::lanes_baseline`]; both do the scalar operations in the scalar order
+    /// and fuse no multiply with an add.
+    fn velocity_at_lanes(&self, p: &[[f64; 3]; LINE_LANES]) -> [[f64; 3]; LINE_LANES] {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if wide_lanes() {
+                #[allow(unsafe_code)]
+                // SAFETY: `wide_lanes` checked that the processor has AVX2 and FMA.
+                return unsafe { self.lanes_avx2(p) };
+            }
+        }
+        self.lanes_baseline(p)
+    }
+
+    /// # Safety
+    /// The processor must support AVX2 and FMA.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2,fma")]
+    #[allow(unsafe_code)]
+    unsafe fn lanes_avx2(&self, p: &[[f64; 3]; LINE_LANES]) -> [[f64; 3]; LINE_LANES] {
+        use std::arch::x86_64::*;
+        const _: () = assert!(LINE_LANES == 4, "one AVX2 register holds the four targets");
+        let lane = |c: usize| _mm256_setr_pd(p[0][c], p[1][c], p[2][c], p[3][c]);
+        let (px, py, pz) = (lane(0), lane(1), lane(2));
+        let (mut ox, mut oy, mut oz) = (_mm256_setzero_pd(), _mm256_setzero_pd(), _mm256_setzero_pd());
+        let (zero, one) = (_mm256_setzero_pd(), _mm256_set1_pd(1.0));
+        let (floor, inv_4pi) = (_mm256_set1_pd(DEN_FLOOR), _mm256_set1_pd(INV_4PI));
+        // each expression is the scalar one's, operation for operation and in its order
+        let dot3 = |a: [__m256d; 3], b: [__m256d; 3]| {
+            _mm256_add_pd(
+                _mm256_add_pd(_mm256_mul_pd(a[0], b[0]), _mm256_mul_pd(a[1], b[1])),
+                _mm256_mul_pd(a[2], b[2]),
+            )
+        };
+        for (((a, d), &g), &rc4) in self.start.iter().zip(&self.dir).zip(&self.gamma).zip(&self.core4) {
+            let dv = [_mm256_set1_pd(d[0]), _mm256_set1_pd(d[1]), _mm256_set1_pd(d[2])];
+            let r = [
+                _mm256_sub_pd(px, _mm256_set1_pd(a[0])),
+                _mm256_sub_pd(py, _mm256_set1_pd(a[1])),
+                _mm256_sub_pd(pz, _mm256_set1_pd(a[2])),
+            ];
+            let e = [
+                _mm256_sub_pd(_mm256_mul_pd(dv[1], r[2]), _mm256_mul_pd(dv[2], r[1])),
+                _mm256_sub_pd(_mm256_mul_pd(dv[2], r[0]), _mm256_mul_pd(dv[0], r[2])),
+                _mm256_sub_pd(_mm256_mul_pd(dv[0], r[1]), _mm256_mul_pd(dv[1], r[0])),
+            ];
+            let e2 = dot3(e, e);
+            let den = if rc4 > 0.0 {
+                _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(e2, e2), _mm256_set1_pd(rc4)))
+            } else {
+                e2
+            };
+            let nr = _mm256_sqrt_pd(dot3(r, r));
+            let skip = _mm256_or_pd(
+                _mm256_cmp_pd::<_CMP_LE_OQ>(den, floor),
+                _mm256_cmp_pd::<_CMP_EQ_OQ>(nr, zero),
+            );
+            let k = _mm256_div_pd(
+                _mm256_mul_pd(
+                    _mm256_mul_pd(inv_4pi, _mm256_set1_pd(g)),
+                    _mm256_add_pd(one, _mm256_div_pd(dot3(dv, r), nr)),
+                ),
+                den,
+            );
+            // a skipped lane adds +0: `andnot` clears the product where `skip` is set
+            ox = _mm256_add_pd(ox, _mm256_andnot_pd(skip, _mm256_mul_pd(k, e[0])));
+            oy = _mm256_add_pd(oy, _mm256_andnot_pd(skip, _mm256_mul_pd(k, e[1])));
+            oz = _mm256_add_pd(oz, _mm256_andnot_pd(skip, _mm256_mul_pd(k, e[2])));
+        }
+        let mut lanes = [[0.0; LINE_LANES]; 3];
+        for (out, v) in lanes.iter_mut().zip([ox, oy, oz]) {
+            // SAFETY: `out` holds the four `f64` an unaligned 256-bit store writes.
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr(), v) };
+        }
+        std::array::from_fn(|t| [lanes[0][t], lanes[1][t], lanes[2][t]])
+    }
+
+    /// The scalar [`Self::velocity_at`] for [`LINE_LANES`] targets, written lane-wise.
+    #[inline(always)]
+    fn lanes_baseline(&self, p: &[[f64; 3]; LINE_LANES]) -> [[f64; 3]; LINE_LANES] {
+        let px: [f64; LINE_LANES] = std::array::from_fn(|t| p[t][0]);
+        let py: [f64; LINE_LANES] = std::array::from_fn(|t| p[t][1]);
+        let pz: [f64; LINE_LANES] = std::array::from_fn(|t| p[t][2]);
+        let mut ox = [0.0; LINE_LANES];
+        let mut oy = [0.0; LINE_LANES];
+        let mut oz = [0.0; LINE_LANES];
+        for (((a, d), &g), &rc4) in self.start.iter().zip(&self.dir).zip(&self.gamma).zip(&self.core4) {
+            for t in 0..LINE_LANES {
+                let r = [px[t] - a[0], py[t] - a[1], pz[t] - a[2]];
+                let e = [
+                    d[1] * r[2] - d[2] * r[1],
+                    d[2] * r[0] - d[0] * r[2],
+                    d[0] * r[1] - d[1] * r[0],
+                ];
+                let e2 = e[0] * e[0] + e[1] * e[1] + e[2] * e[2];
+                let den = if rc4 > 0.0 { (e2 * e2 + rc4).sqrt() } else { e2 };
+                let nr = (r[0] * r[0] + r[1] * r[1] + r[2] * r[2]).sqrt();
+                let skip = den <= DEN_FLOOR || nr == 0.0;
+                let k = INV_4PI * g * (1.0 + (d[0] * r[0] + d[1] * r[1] + d[2] * r[2]) / nr) / den;
+                ox[t] += if skip { 0.0 } else { k * e[0] };
+                oy[t] += if skip { 0.0 } else { k * e[1] };
+                oz[t] += if skip { 0.0 } else { k * e[2] };
+            }
+        }
+        std::array::from_fn(|t| [ox[t], oy[t], oz[t]])
+    }
+}
+
 /// A set of straight segments whose induced velocity can be summed at a point: the
 /// double-precision [`SegmentSet`] and its single-precision copy [`SingleSegmentSet`].
 pub trait SegmentSum: Sync {
@@ -661,25 +799,70 @@ impl SegmentSum for SingleSegmentSet {
 pub fn induced_velocities<S: SegmentSum>(targets: &[[f64; 3]], segments: &S, lines: &SemiInfiniteSet) -> Vec<[f64; 3]> {
     // Below this many targets the rayon split costs more than it saves.
     const PAR_MIN: usize = 64;
-    let eval = |p: &[f64; 3]| {
-        let s = segments.velocity_at(*p);
-        if lines.is_empty() {
-            s
-        } else {
-            let l = lines.velocity_at(*p);
-            [s[0] + l[0], s[1] + l[1], s[2] + l[2]]
-        }
-    };
-    if targets.len() < PAR_MIN {
+    let eval = |p: &[f64; 3]| segments.velocity_at(*p);
+    let s: Vec<[f64; 3]> = if targets.len() < PAR_MIN {
         targets.iter().map(eval).collect()
     } else {
         targets.par_iter().with_min_len(16).map(eval).collect()
+    };
+    if lines.is_empty() {
+        return s;
     }
+    let l = lines.velocities_at(targets);
+    s.iter()
+        .zip(&l)
+        .map(|(s, l)| [s[0] + l[0], s[1] + l[1], s[2] + l[2]])
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The four-target line sum (AVX2 where the processor has it, and the portable lane copy)
+    /// equals the scalar one target by target, bit for bit, including the skipped cases: a target
+    /// at a line's start ($|\vec r| = 0$) and one on a line's axis without a core
+    /// ($|\hat d\times\vec r| = 0$). 23 targets, so the last chunk runs the scalar tail.
+    #[test]
+    fn four_target_line_sum_is_bitwise_the_scalar_sum() {
+        let mut x: u64 = 0x2545_f491_4f6c_dd1d;
+        let mut next = || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for core in [0.0, 0.05] {
+            let mut lines = SemiInfiniteSet::new(core);
+            let mut starts = Vec::new();
+            for _ in 0..37 {
+                let a = [next(), next(), next()];
+                let d = [next(), next(), next()];
+                let n = (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+                lines.push(a, [d[0] / n, d[1] / n, d[2] / n], next());
+                starts.push((a, [d[0] / n, d[1] / n, d[2] / n]));
+            }
+            let mut targets: Vec<[f64; 3]> = (0..20).map(|_| [next(), next(), next()]).collect();
+            let (a, d) = starts[3];
+            targets.push(a);
+            targets.push([a[0] + 0.5 * d[0], a[1] + 0.5 * d[1], a[2] + 0.5 * d[2]]);
+            targets.push([next(), next(), next()]);
+            let four = lines.velocities_at(&targets);
+            for (t, v) in targets.iter().zip(&four) {
+                assert_eq!(
+                    v.map(f64::to_bits),
+                    lines.velocity_at(*t).map(f64::to_bits),
+                    "core {core}"
+                );
+            }
+            for chunk in targets.chunks_exact(LINE_LANES) {
+                let c: &[[f64; 3]; LINE_LANES] = chunk.try_into().unwrap();
+                for (t, v) in c.iter().zip(lines.lanes_baseline(c)) {
+                    assert_eq!(v.map(f64::to_bits), lines.velocity_at(*t).map(f64::to_bits));
+                }
+            }
+        }
+    }
 
     /// The run-time dispatched sum (the AVX2 copy where the processor has it) equals the
     /// baseline copy bit for bit: same operations, same order, only wider registers. Any
