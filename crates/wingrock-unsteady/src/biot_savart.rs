@@ -822,7 +822,8 @@ mod tests {
     /// The four-target line sum (AVX2 where the processor has it, and the portable lane copy)
     /// equals the scalar one target by target, bit for bit, including the skipped cases: a target
     /// at a line's start ($|\vec r| = 0$) and one on a line's axis without a core
-    /// ($|\hat d\times\vec r| = 0$). 23 targets, so the last chunk runs the scalar tail.
+    /// ($|\hat d\times\vec r| = 0$), both in the first chunk of four. 23 targets, so the last
+    /// chunk runs the scalar tail.
     #[test]
     fn four_target_line_sum_is_bitwise_the_scalar_sum() {
         let mut x: u64 = 0x2545_f491_4f6c_dd1d;
@@ -842,11 +843,10 @@ mod tests {
                 lines.push(a, [d[0] / n, d[1] / n, d[2] / n], next());
                 starts.push((a, [d[0] / n, d[1] / n, d[2] / n]));
             }
-            let mut targets: Vec<[f64; 3]> = (0..20).map(|_| [next(), next(), next()]).collect();
+            // the two skipped cases first, inside a full chunk of four (the tail runs the scalar sum)
             let (a, d) = starts[3];
-            targets.push(a);
-            targets.push([a[0] + 0.5 * d[0], a[1] + 0.5 * d[1], a[2] + 0.5 * d[2]]);
-            targets.push([next(), next(), next()]);
+            let mut targets = vec![a, [a[0] + 0.5 * d[0], a[1] + 0.5 * d[1], a[2] + 0.5 * d[2]]];
+            targets.extend((0..21).map(|_| [next(), next(), next()]));
             let four = lines.velocities_at(&targets);
             for (t, v) in targets.iter().zip(&four) {
                 assert_eq!(
