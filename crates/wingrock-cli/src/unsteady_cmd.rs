@@ -11,7 +11,9 @@ use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
 use wingrock_case::{UnsteadyCase, UnsteadyRun};
-use wingrock_unsteady::{Motion, Progress, RunOutcome, RunStatus, SheetKind, UnsteadyLattice, UnsteadyOptions};
+use wingrock_unsteady::{
+    Motion, Progress, RunOutcome, RunStatus, SheetKind, UnsteadyLattice, UnsteadyOptions, WakePenetration,
+};
 
 pub(crate) struct Setup {
     pub(crate) name: String,
@@ -76,6 +78,8 @@ struct Record<'a> {
     lattice: [usize; 2],
     wake_rings: usize,
     steps: usize,
+    /// Wake-node steps whose path crossed the wing (`RunStats::wake_crossings`).
+    wake_crossings: usize,
 }
 
 fn record<'a>(s: &'a Setup, out: &'a RunOutcome) -> Record<'a> {
@@ -105,6 +109,7 @@ fn record<'a>(s: &'a Setup, out: &'a RunOutcome) -> Record<'a> {
         },
         wake_rings: out.stats.wake_rings,
         steps: out.stats.steps,
+        wake_crossings: out.stats.wake_crossings,
     }
 }
 
@@ -228,6 +233,13 @@ fn summary(s: &Setup, out: &RunOutcome) -> String {
     );
     let status = status_name(out.status);
     t += &format!("status: {status}\n");
+    if out.stats.wake_crossings > 0 {
+        let what = match o.wake_penetration {
+            WakePenetration::Allowed => "passed through the wing",
+            WakePenetration::Reflected => "would have passed through the wing and were reflected",
+        };
+        t += &format!("wake-node steps that {what}: {}\n", out.stats.wake_crossings);
+    }
     if let Some(c) = out.cycle {
         let label = if out.status == RunStatus::LimitCycle {
             "limit cycle"

@@ -39,6 +39,8 @@ fn impulsive_json_has_the_contract_keys() {
         assert_eq!(v[key].as_array().unwrap().len(), n, "{key}");
     }
     assert!(v["CL"][n - 1].as_f64().unwrap() > 0.0);
+    // the count of wake-node steps through the wing is part of the record, zero or not
+    assert!(v["wake_crossings"].is_u64(), "{}", v["wake_crossings"]);
 }
 
 #[test]
@@ -557,4 +559,37 @@ fn unsteady_sweep_keeps_the_angles_that_did_not_fail() {
     // the good angle is in the cache
     let cache = std::fs::read_to_string(dir.join("identified.json")).unwrap();
     assert_eq!(cache.matches("\"key\"").count(), 1, "{cache}");
+}
+
+/// A sheet core of a whole 8 × 8 panel presses the separated sheet into the wing (docs/unsteady.md,
+/// "Wake nodes through the wing"): the summary names the reflected steps, and their number is the
+/// JSON record's `wake_crossings`.
+#[test]
+fn reflected_wake_steps_are_reported_in_the_summary_and_the_json() {
+    let text = std::fs::read_to_string(fixture("delta80_unsteady.toml"))
+        .unwrap()
+        .replace(
+            "[unsteady]\n",
+            "[unsteady]\nsheet_core = 0.0371\nwake_penetration = \"reflected\"\nbeta_deg = 5.0\n",
+        );
+    let path = temp_case("unsteady_reflected", &text);
+    let args = [
+        "unsteady",
+        path.to_str().unwrap(),
+        "--motion",
+        "impulsive",
+        "--alpha-deg",
+        "20",
+    ];
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    let line = text
+        .lines()
+        .find(|l| l.starts_with("wake-node steps that would have passed through the wing and were reflected: "))
+        .unwrap_or_else(|| panic!("no reflection line in\n{text}"));
+    let n: u64 = line.rsplit(' ').next().unwrap().parse().unwrap();
+    assert!(n > 0);
+    let v = run_json(&[&args[..], &["--json"]].concat());
+    assert_eq!(v["wake_crossings"].as_u64(), Some(n));
 }
