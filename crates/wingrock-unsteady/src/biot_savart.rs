@@ -557,6 +557,9 @@ impl SingleSegmentSet {
     }
 }
 
+/// Targets per call of the line sum's lane copy ([`SemiInfiniteSet::velocities_at`]).
+const LINE_LANES: usize = 4;
+
 /// A set of semi-infinite vortex lines: each starts at a point and runs to infinity along a unit
 /// direction (vorticity along $+\hat d$). Used for the far-wake closure.
 #[derive(Debug, Clone, Default)]
@@ -635,12 +638,7 @@ impl SemiInfiniteSet {
         }
         out
     }
-}
 
-/// Targets per call of the line sum's lane copy ([`SemiInfiniteSet::velocities_at`]).
-const LINE_LANES: usize = 4;
-
-impl SemiInfiniteSet {
     /// [`Self::velocity_at`] at every target. Four targets go through the lines together, each in
     /// its own lane doing exactly the scalar operations in the scalar order, so the result is
     /// the scalar sum's bit for bit (a unit test compares them); only the work per line is shared.
@@ -800,19 +798,20 @@ pub fn induced_velocities<S: SegmentSum>(targets: &[[f64; 3]], segments: &S, lin
     // Below this many targets the rayon split costs more than it saves.
     const PAR_MIN: usize = 64;
     let eval = |p: &[f64; 3]| segments.velocity_at(*p);
-    let s: Vec<[f64; 3]> = if targets.len() < PAR_MIN {
+    let mut v: Vec<[f64; 3]> = if targets.len() < PAR_MIN {
         targets.iter().map(eval).collect()
     } else {
         targets.par_iter().with_min_len(16).map(eval).collect()
     };
-    if lines.is_empty() {
-        return s;
+    if !lines.is_empty() {
+        // segments first, then lines, as the per-target sum always added them
+        for (s, l) in v.iter_mut().zip(lines.velocities_at(targets)) {
+            for c in 0..3 {
+                s[c] += l[c];
+            }
+        }
     }
-    let l = lines.velocities_at(targets);
-    s.iter()
-        .zip(&l)
-        .map(|(s, l)| [s[0] + l[0], s[1] + l[1], s[2] + l[2]])
-        .collect()
+    v
 }
 
 #[cfg(test)]
